@@ -35,7 +35,7 @@ void forwardKinematics(const Model& model, Data& data, const Eigen::Ref<const Ei
     data.J.col(k) << r, Vec3::Zero();
     data.J.col(3 + k) << X0.p.cross(r), r;
   }
-  data.oI[0] = model.body(0).inertia.transformed(X0).matrix();
+  model.body(0).inertia.transformed(X0).spatialMatrix(data.oI[0]);
   for (int i = 1; i < model.nbodies(); ++i) {
     const BodySpec& b = model.body(i);
     const int k = Model::velocityIndex(i);
@@ -59,7 +59,7 @@ void forwardKinematics(const Model& model, Data& data, const Eigen::Ref<const Ei
       data.J.col(k) << X.p.cross(axisWorld), axisWorld;
     else
       data.J.col(k) << axisWorld, Vec3::Zero();
-    data.oI[i] = b.inertia.transformed(X).matrix();
+    b.inertia.transformed(X).spatialMatrix(data.oI[i]);
   }
 }
 

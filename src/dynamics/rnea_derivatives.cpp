@@ -1,5 +1,7 @@
 #include "glissade/dynamics/rnea_derivatives.hpp"
 
+#include <algorithm>
+
 #include "tree_sparsity.hpp"
 
 namespace glissade {
@@ -14,14 +16,17 @@ using Matrix63 = Eigen::Matrix<double, 6, 3>;
 // Its first three columns are zero (a linear motion changes neither); the last three are
 //   [ -2 [h_lin]x                                                    ]
 //   [ 2 (v.s) 1 - s v^T - v s^T + [w]x Io - Io [w]x - [h_ang]x        ]
-Matrix63 coriolisColumns(const Mat6& I, const Vec6& v, const Vec6& h) {
+// Written entry by entry into `B` (the workspace, read only in the backward pass).
+void coriolisColumns(const Mat6& I, const Vec6& v, const Vec6& h, Matrix63& B) {
   const Vec3 s(I(5, 1), I(3, 2), I(4, 0));  // from the block [s]x
   const Vec3 vl = v.head<3>(), w = v.tail<3>(), ha = h.tail<3>();
   Mat3 A;  // [w]x Io, column by column
   for (int c = 0; c < 3; ++c) A.col(c) = w.cross(I.block<3, 1>(3, 3 + c));
   const double sv = 2.0 * vl.dot(s);
-  Matrix63 B;
-  B.topRows<3>() = -2.0 * skew(h.head<3>());
+  const double hx = -2.0 * h[0], hy = -2.0 * h[1], hz = -2.0 * h[2];  // -2 [h_lin]x
+  B(0, 0) = 0.0, B(1, 0) = hz, B(2, 0) = -hy;
+  B(0, 1) = -hz, B(1, 1) = 0.0, B(2, 1) = hx;
+  B(0, 2) = hy, B(1, 2) = -hx, B(2, 2) = 0.0;
   // Entry by entry ([w]x Io - Io [w]x = A + A^T), written once: no partial stores to re-read.
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 3; ++r) B(3 + r, c) = A(r, c) + A(c, r) - s[r] * vl[c] - vl[r] * s[c] + (r == c ? sv : 0.0);
@@ -31,7 +36,6 @@ Matrix63 coriolisColumns(const Mat6& I, const Vec6& v, const Vec6& h) {
   B(5, 0) += ha.y();
   B(4, 2) += ha.x();
   B(5, 1) -= ha.x();
-  return B;
 }
 
 // One body of the backward pass, with N DoFs (6 for the base, 1 for a joint): the products of its
@@ -51,10 +55,12 @@ void backwardStep(const Model& model, Data& data, int i, bool feet) {
   const Matrix63& Bc = data.oBc[i];
   const Matrix63& Cc = data.oCc[i];
   const Vec6& Fi = data.of[i];
+  // Local copies; their 3-row parts are copied from the workspace, not from these copies (a
+  // 16-byte load across halves just stored stalls on store forwarding).
   const Mat6N S = data.J.middleCols<N>(first);
-  const MatN3 SaT = S.template bottomRows<3>().transpose();
+  const MatN3 SaT = data.J.middleCols<N>(first).template bottomRows<3>().transpose();
   const Mat6N dAq = data.dAdq.middleCols<N>(first), dAv = data.dAdv.middleCols<N>(first);
-  const MatN3 dAqLinT = dAq.template topRows<3>().transpose();
+  const MatN3 dAqLinT = data.dAdq.middleCols<N>(first).template topRows<3>().transpose();
   const MatN3 dVT = data.dVdq.middleCols<N>(first).template bottomRows<3>().transpose();
   data.tau.segment<N>(first).noalias() = S.transpose() * Fi;
   data.dFda.middleCols<N>(first).noalias() = Ic * S;
@@ -71,10 +77,15 @@ void backwardStep(const Model& model, Data& data, int i, bool feet) {
 
   const MatN6 ST = S.transpose();
   for (int j = first; j < subtreeEnd; ++j) {
-    data.M.col(j).segment<N>(first).noalias() = ST * data.dFda.col(j);
+    const Eigen::Matrix<double, N, 1> m = ST * data.dFda.col(j);
+    data.M.col(j).segment<N>(first) = m;
+    if (j >= end) data.M.row(j).segment<N>(first) = m.transpose();  // symmetric
     data.dtau_dq.col(j).segment<N>(first).noalias() = ST * data.dFdq.col(j);
     data.dtau_dv.col(j).segment<N>(first).noalias() = ST * data.dFdv.col(j);
   }
+  if constexpr (base)  // the base's own block: its lower triangle from the upper one
+    for (int c = 0; c < N; ++c)
+      for (int r = c + 1; r < N; ++r) data.M(first + r, first + c) = data.M(first + c, first + r);
   const MatN6 dAvT = dAv.transpose();
   for (int j = end; j < subtreeEnd; ++j) {
     const Vec6 Fa = data.dFda.col(j);
@@ -88,8 +99,8 @@ void backwardStep(const Model& model, Data& data, int i, bool feet) {
     data.dtau_dq.row(j).segment<N>(first) = rowQ.transpose();
     data.dtau_dv.row(j).segment<N>(first) = (dAvT * Fa + SaT * Bt).transpose();
   }
-  for (int k = first; k < end; ++k) data.dFdq.col(k) += crossForce(data.J.col(k), Fi);
-  if (i > 0) {
+  if constexpr (!base) {  // the rotation of the subtree's force, for the DoFs above
+    data.dFdq.col(first) += crossForce(S, Fi);
     const int p = model.body(i).parent;
     data.oIc[p] += Ic;
     data.oBc[p] += Bc;
@@ -149,10 +160,11 @@ void derivatives(const Model& model, Data& data, const Eigen::Ref<const Eigen::V
     data.of[i].noalias() = data.oI[i] * data.oa[i];
     data.of[i] += crossForce(data.ov[i], data.oh[i]);
     data.oIc[i] = data.oI[i];
-    data.oBc[i] = coriolisColumns(data.oI[i], data.ov[i], data.oh[i]);
-    if (feet) data.oCc[i].setZero();
+    coriolisColumns(data.oI[i], data.ov[i], data.oh[i], data.oBc[i]);
   }
-  if (feet)
+  if (feet) {
+    // One fill of the contiguous composites (per-body fills compile to slow short `rep stos`).
+    std::fill(data.oCc.front().data(), data.oCc.back().data() + data.oCc.back().size(), 0.0);
     for (int f = 0; f < model.nfeet(); ++f) {
       const int body = model.feet()[f].body;
       const Vec3 F = footForces->segment<3>(3 * f);
@@ -164,11 +176,11 @@ void derivatives(const Model& model, Data& data, const Eigen::Ref<const Eigen::V
       data.oCc[body].topRows<3>() -= Fx;
       data.oCc[body].bottomRows<3>().noalias() -= skew(p) * Fx;
     }
+  }
 
   // Backward pass over composites.
   for (int i = nb - 1; i > 0; --i) backwardStep<1>(model, data, i, feet);
   backwardStep<6>(model, data, 0, feet);
-  detail::mirrorTreeEntries(data, data.M);
 }
 
 }  // namespace

@@ -30,19 +30,30 @@ inline Mat3 skew(const Vec3& w) {
   return s;
 }
 
+// The cross products are written entry by entry (in the same order of operations as the 3-vector
+// form): building a 6-vector from two 3-vector halves stores 8 + 16 bytes across its middle,
+// and the 16-byte loads that read it back then stall on store forwarding.
+
 /// Motion cross motion: m1 x m2.
 inline Vec6 crossMotion(const Vec6& m1, const Vec6& m2) {
+  const double v1x = m1[0], v1y = m1[1], v1z = m1[2], w1x = m1[3], w1y = m1[4], w1z = m1[5];
+  const double v2x = m2[0], v2y = m2[1], v2z = m2[2], w2x = m2[3], w2y = m2[4], w2z = m2[5];
   Vec6 r;
-  r.head<3>() = m1.tail<3>().cross(m2.head<3>()) + m1.head<3>().cross(m2.tail<3>());
-  r.tail<3>() = m1.tail<3>().cross(m2.tail<3>());
+  r.segment<2>(0) = Eigen::Vector2d((w1y * v2z - w1z * v2y) + (v1y * w2z - v1z * w2y),
+                                    (w1z * v2x - w1x * v2z) + (v1z * w2x - v1x * w2z));
+  r.segment<2>(2) = Eigen::Vector2d((w1x * v2y - w1y * v2x) + (v1x * w2y - v1y * w2x), w1y * w2z - w1z * w2y);
+  r.segment<2>(4) = Eigen::Vector2d(w1z * w2x - w1x * w2z, w1x * w2y - w1y * w2x);
   return r;
 }
 
 /// Motion cross force: m x* f.
 inline Vec6 crossForce(const Vec6& m, const Vec6& f) {
+  const double vx = m[0], vy = m[1], vz = m[2], wx = m[3], wy = m[4], wz = m[5];
+  const double fx = f[0], fy = f[1], fz = f[2], nx = f[3], ny = f[4], nz = f[5];
   Vec6 r;
-  r.head<3>() = m.tail<3>().cross(f.head<3>());
-  r.tail<3>() = m.tail<3>().cross(f.tail<3>()) + m.head<3>().cross(f.head<3>());
+  r.segment<2>(0) = Eigen::Vector2d(wy * fz - wz * fy, wz * fx - wx * fz);
+  r.segment<2>(2) = Eigen::Vector2d(wx * fy - wy * fx, (wy * nz - wz * ny) + (vy * fz - vz * fy));
+  r.segment<2>(4) = Eigen::Vector2d((wz * nx - wx * nz) + (vz * fx - vx * fz), (wx * ny - wy * nx) + (vx * fy - vy * fx));
   return r;
 }
 
@@ -86,15 +97,15 @@ struct Inertia {
   Vec3 com = Vec3::Zero();
   Mat3 inertiaCom = Mat3::Zero();
 
-  /// 6x6 spatial inertia about the frame origin (motion [v; w] -> momentum [h; L]).
-  Mat6 matrix() const {
-    Mat6 I;
+  /// Writes the 6x6 spatial inertia about the frame origin (motion [v; w] -> momentum [h; L])
+  /// into `I`. (An output argument rather than a returned matrix: assigning a returned 6x6 built
+  /// from 3x3 blocks re-reads it across the blocks' halves, which stalls on store forwarding.)
+  void spatialMatrix(Mat6& I) const {
     const Mat3 C = skew(com);
     I.topLeftCorner<3, 3>() = mass * Mat3::Identity();
     I.topRightCorner<3, 3>() = -mass * C;
     I.bottomLeftCorner<3, 3>() = mass * C;
     I.bottomRightCorner<3, 3>() = inertiaCom - mass * C * C;
-    return I;
   }
   /// The same body's inertia expressed in the parent frame of `X`.
   Inertia transformed(const SE3& X) const {
