@@ -9,7 +9,7 @@
 //   canvas            {width, height, mean, deviation} of the 3D view's pixels (luminance, 0..255)
 //   plots             hook plots() with, per plot, `coloured`: saturated pixels on its canvas (axes,
 //                     grid and limit lines are grey: coloured pixels are drawn data)
-//   slider            after Home and End on the time slider: the state shown, drawnPose(), and the
+//   slider            after Home and End on the time slider: the state shown, its time, drawnPose(), and the
 //                     fraction of the 3D view's pixels that changed between the two
 //   steps             for every state, reached with ArrowRight from Home: state, and per foot drawnContact()
 //   contactModes      hook contactModes(foot) per foot name
@@ -97,10 +97,10 @@ try {
   await page.locator('#time').focus();
   await settle(() => page.keyboard.press('Home'), 0);
   const startImage = await canvas.screenshot();
-  const start = { state: await hook('state'), pose: await hook('drawnPose') };
+  const start = { state: await hook('state'), time: await hook('time'), pose: await hook('drawnPose') };
   await settle(() => page.keyboard.press('End'), states - 1);
   const endImage = await canvas.screenshot();
-  const end = { state: await hook('state'), pose: await hook('drawnPose') };
+  const end = { state: await hook('state'), time: await hook('time'), pose: await hook('drawnPose') };
   result.canvas = await imageStats(page, [startImage]);
   result.slider = { start, end, changed: (await imageStats(page, [startImage, endImage])).changed };
 

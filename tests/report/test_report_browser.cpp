@@ -116,6 +116,35 @@ TEST_F(ReportPage, DrawsTheMotionEveryPlotAndTheGhostAndTheSliderMovesTheRobot) 
   EXPECT_GT(slider.at("changed").get<double>(), 0.002) << "the 3D view did not change with the slider";
 }
 
+// An MPC run outlasts its first plan (plan.json, 0.5 s): the timeline spans the run; after the plan's
+// end the robot holds its last state and the ghost goes on to the run's end.
+TEST_F(ReportPage, TimelineOfAnMpcRunSpansTheWholeRun) {
+  const fs::path dir = dir_ / "mpc";
+  const CommandRun mpc = glissade({"mpc", std::string(GLISSADE_SOURCE_DIR) + "/scenarios/push_recovery.yaml", "--duration", "0.8",
+                                   "--out", dir.string(), "--no-report", "--quiet"});
+  ASSERT_EQ(mpc.exitCode, 0) << mpc.output;
+  const json plan = readJsonFile(dir / "plan.json");
+  const json executed = readJsonFile(dir / "mpc.json");
+  const std::size_t N = plan.at("knots"), M = executed.at("knots");
+  const double planEnd = plan.at("time")[N].get<double>(), runEnd = executed.at("time")[M].get<double>();
+  ASSERT_NEAR(runEnd, 0.8, 1e-9);
+  ASSERT_LT(planEnd, runEnd - 0.1);
+  const json r = measure(dir);
+  ASSERT_TRUE(r.contains("slider")) << r.dump();
+  const json& end = r.at("slider").at("end");
+  EXPECT_NEAR(end.at("time").get<double>(), runEnd, 1e-9);
+  EXPECT_EQ(end.at("state").get<std::size_t>(), N + static_cast<std::size_t>(std::lround((runEnd - planEnd) / plan.at("dt").get<double>())));
+  for (std::size_t f = 0; f < plan.at("robot").at("feet").size(); ++f) {
+    expectNear3(end.at("pose").at("robot").at("feet")[f], plan.at("foot_positions")[N][f], "robot foot held at the plan's end");
+    expectNear3(end.at("pose").at("ghosts")[0].at("feet")[f], executed.at("foot_positions")[M][f], "ghost foot at the run's end");
+  }
+  // Every frame beyond the plan shows the plan's last step.
+  const json& steps = r.at("steps");
+  ASSERT_EQ(steps.size(), end.at("state").get<std::size_t>() + 1);
+  const std::string firstFoot = plan.at("robot").at("feet")[0].at("name");
+  for (std::size_t k = N; k < steps.size(); ++k) EXPECT_EQ(steps[k].at("contacts").at(firstFoot).at("step"), N - 1) << "frame " << k;
+}
+
 TEST_F(ReportPage, ShowsSlippingFeetSlippingWhenTheySlip) {
   const fs::path dir = optimize("lateral_slide", {"--no-report"});
   const json plan = readJsonFile(dir / "plan.json");

@@ -66,11 +66,22 @@ function renderHeader(root, data) {
     element('div', {}, [element('dt', { text: label }), element('dd', { text: value })]))));
 }
 
-/// Playback of the plan's states: continuous time while playing, looping at the end.
+/// The page's frames: the plan's state times, continued in steps of the plan's dt until the end of
+/// the longest executed trajectory (an MPC run outlasts its first plan). Frame k shows the plan's
+/// state min(k, N), held after the plan's end, and every executed trajectory at time[k].
+function timeline(plan, executed) {
+  const time = [...plan.time];
+  const last = time[time.length - 1];
+  const end = Math.max(last, ...executed.map((e) => e.time[e.time.length - 1]));
+  for (let n = 1; time[time.length - 1] < end - 1e-9; ++n) time.push(last + n * plan.dt);
+  return { time };
+}
+
+/// Playback of the frames: continuous time while playing, looping at the end.
 class Playback {
-  constructor(plan) {
-    this.plan = plan;
-    this.duration = plan.time[plan.time.length - 1];
+  constructor(frames) {
+    this.frames = frames;
+    this.duration = frames.time[frames.time.length - 1];
     this.time = 0;
     this.index = 0;
     this.playing = true;
@@ -80,18 +91,19 @@ class Playback {
   advance(seconds) {
     this.time += seconds * this.speed;
     if (this.time > this.duration) this.time = this.duration > 0 ? this.time % this.duration : 0;
-    this.index = derive.stateAtTime(this.plan, this.time);
+    this.index = derive.stateAtTime(this.frames, this.time);
   }
 
   seek(index) {
-    this.index = Math.min(Math.max(Math.round(index), 0), this.plan.time.length - 1);
-    this.time = this.plan.time[this.index];
+    this.index = Math.min(Math.max(Math.round(index), 0), this.frames.time.length - 1);
+    this.time = this.frames.time[this.index];
   }
 }
 
 function buildControls(root, data, playback, viewer) {
   const play = element('button', { id: 'play', type: 'button', text: 'Pause' });
-  const slider = element('input', { id: 'time', type: 'range', min: '0', max: String(data.plan.time.length - 1), step: '1', value: '0' });
+  const times = playback.frames.time;
+  const slider = element('input', { id: 'time', type: 'range', min: '0', max: String(times.length - 1), step: '1', value: '0' });
   const clock = element('span', { id: 'clock', class: 'clock' });
   const speed = element('select', { id: 'speed', title: 'playback speed' },
     SPEEDS.map((s) => element('option', { value: String(s), text: `${s}×` })));
@@ -124,7 +136,7 @@ function buildControls(root, data, playback, viewer) {
   return {
     show(k) {
       slider.value = String(k);
-      clock.textContent = `t = ${data.plan.time[k].toFixed(2)} s / ${playback.duration.toFixed(2)} s`;
+      clock.textContent = `t = ${times[k].toFixed(2)} s / ${playback.duration.toFixed(2)} s`;
     },
   };
 }
@@ -193,19 +205,21 @@ function main() {
   const data = JSON.parse(document.getElementById('glissade-data').textContent);
   const plan = data.plan;
   renderHeader(document.getElementById('summary'), data);
-  const playback = new Playback(plan);
+  const frames = timeline(plan, data.executed);
+  const planState = (k) => Math.min(k, plan.time.length - 1);
+  const playback = new Playback(frames);
   const viewer = new Viewer(document.getElementById('scene'), plan, data.executed);
   const controls = buildControls(document.getElementById('controls'), data, playback, viewer);
   const plots = buildPlots(document.getElementById('plots'), data, (t) => {
-    playback.seek(derive.stateAtTime(plan, t));
+    playback.seek(derive.stateAtTime(frames, t));
     if (playback.playing) document.getElementById('play').click();
   });
   let shown = -1;
   const show = (k) => {
     shown = k;
-    viewer.setState(k);
+    viewer.setState(planState(k), frames.time[k]);
     controls.show(k);
-    plots.forEach((p) => p.setTime(plan.time[k]));
+    plots.forEach((p) => p.setTime(frames.time[k]));
   };
   let last = null;
   const frame = (now) => {
@@ -228,15 +242,17 @@ function main() {
     /// Frames drawn by the 3D view (> 0 once the first frame is on screen).
     frames: () => viewer.frames,
     feet: () => plan.robot.feet.map((f) => f.name),
-    stateCount: () => plan.time.length,
-    /// State shown (index into the plan's states) and whether it is playing.
+    /// Frames of the timeline (the plan's states, then more while an executed trajectory lasts).
+    stateCount: () => frames.time.length,
+    /// Frame shown (below stateCount(); the plan's state while within the plan) and its time [s].
     state: () => shown,
+    time: () => frames.time[shown],
     playing: () => playback.playing,
     /// Contact mode per step of a foot (name or index), as the page derives and draws it.
     contactModes: (f) => derive.contactModes(plan, foot(f)),
     /// The force arrow and friction cone drawn now at a foot:
     /// {step, mode, arrowColor, coneColor, arrowVisible, coneVisible}.
-    drawnContact: (f) => ({ step: derive.stepAtState(shown), ...viewer.drawnContact(foot(f)) }),
+    drawnContact: (f) => ({ step: derive.stepAtState(planState(shown)), ...viewer.drawnContact(foot(f)) }),
     /// World positions of the drawn base and feet of the robot and of each ghost.
     drawnPose: () => viewer.drawnPose(),
     modeColors: () => ({ ...MODE_COLORS }),

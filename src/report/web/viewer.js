@@ -243,11 +243,10 @@ export class Viewer {
     this.needsRender = true;
   }
 
-  /// Shows state k of the plan (and the executed trajectories at the same time).
-  setState(k) {
+  /// Shows state k of the plan and the executed trajectories at time t [s].
+  setState(k, t) {
     const plan = this.plan;
     this.robot.setState(plan, k);
-    const t = plan.time[k];
     this.ghosts.forEach((ghost, i) => ghost.setState(this.executed[i], derive.stateAtTime(this.executed[i], t)));
     const n = derive.stepAtState(k);
     this.contacts.forEach((contact, f) => {
