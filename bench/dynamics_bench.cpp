@@ -1,5 +1,6 @@
 // Rigid-body algorithms on the shipped quadruped: RNEA and its analytic derivatives in one run
-// (target: derivatives <= 4x RNEA), plus the other kernels of a contact step.
+// (target: derivatives <= 4x RNEA), also from the configuration, plus the other kernels of a
+// contact step.
 #include <random>
 
 #include <benchmark/benchmark.h>
@@ -72,6 +73,32 @@ void BM_RneaDerivativesWithFootForces(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_RneaDerivativesWithFootForces);
+
+// The same two from the configuration, kinematics included (the scope of Pinocchio's rnea and
+// computeRNEADerivatives, which compute the joint placements themselves), with foot forces.
+void BM_RneaFromConfiguration(benchmark::State& state) {
+  const Model& m = quadruped();
+  Inputs in(m);
+  for (auto _ : state) {
+    forwardKinematics(m, in.data, in.q);
+    footKinematics(m, in.data);
+    rnea(m, in.data, in.v, in.a, in.F);
+    benchmark::DoNotOptimize(in.data.tau.data());
+  }
+}
+BENCHMARK(BM_RneaFromConfiguration);
+
+void BM_RneaDerivativesFromConfiguration(benchmark::State& state) {
+  const Model& m = quadruped();
+  Inputs in(m);
+  for (auto _ : state) {
+    forwardKinematics(m, in.data, in.q);
+    footKinematics(m, in.data);
+    rneaDerivatives(m, in.data, in.v, in.a, in.F);
+    benchmark::DoNotOptimize(in.data.dtau_dq.data());
+  }
+}
+BENCHMARK(BM_RneaDerivativesFromConfiguration);
 
 void BM_FootVelocityDerivative(benchmark::State& state) {
   const Model& m = quadruped();
