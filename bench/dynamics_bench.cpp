@@ -1,6 +1,6 @@
 // Rigid-body algorithms on the shipped quadruped: RNEA and its analytic derivatives in one run
-// (target: derivatives <= 4x RNEA), also from the configuration, plus the other kernels of a
-// contact step.
+// (target: derivatives <= 4x RNEA, each pair with and without foot forces), also from the
+// configuration, plus the other kernels of a contact step.
 #include <random>
 
 #include <benchmark/benchmark.h>
@@ -44,61 +44,71 @@ void BM_ForwardKinematics(benchmark::State& state) {
 }
 BENCHMARK(BM_ForwardKinematics);
 
+// Argument foot_forces: 0 without, 1 with the ground forces on the four feet.
 void BM_Rnea(benchmark::State& state) {
   const Model& m = quadruped();
   Inputs in(m);
+  const bool feet = state.range(0) != 0;
   for (auto _ : state) {
-    rnea(m, in.data, in.v, in.a);
+    if (feet)
+      rnea(m, in.data, in.v, in.a, in.F);
+    else
+      rnea(m, in.data, in.v, in.a);
     benchmark::DoNotOptimize(in.data.tau.data());
   }
 }
-BENCHMARK(BM_Rnea);
+BENCHMARK(BM_Rnea)->ArgName("foot_forces")->Arg(0)->Arg(1);
 
 void BM_RneaDerivatives(benchmark::State& state) {
   const Model& m = quadruped();
   Inputs in(m);
+  const bool feet = state.range(0) != 0;
   for (auto _ : state) {
-    rneaDerivatives(m, in.data, in.v, in.a);
+    if (feet)
+      rneaDerivatives(m, in.data, in.v, in.a, in.F);
+    else
+      rneaDerivatives(m, in.data, in.v, in.a);
     benchmark::DoNotOptimize(in.data.dtau_dq.data());
   }
 }
-BENCHMARK(BM_RneaDerivatives);
+BENCHMARK(BM_RneaDerivatives)->ArgName("foot_forces")->Arg(0)->Arg(1);
 
-void BM_RneaDerivativesWithFootForces(benchmark::State& state) {
-  const Model& m = quadruped();
-  Inputs in(m);
-  for (auto _ : state) {
-    rneaDerivatives(m, in.data, in.v, in.a, in.F);
-    benchmark::DoNotOptimize(in.data.dtau_dq.data());
-  }
-}
-BENCHMARK(BM_RneaDerivativesWithFootForces);
-
-// The same two from the configuration, kinematics included (the scope of Pinocchio's rnea and
-// computeRNEADerivatives, which compute the joint placements themselves), with foot forces.
+// The same pairs from the configuration, kinematics included (the scope of Pinocchio's rnea and
+// computeRNEADerivatives, which compute the joint placements themselves); with foot forces, foot
+// kinematics too.
 void BM_RneaFromConfiguration(benchmark::State& state) {
   const Model& m = quadruped();
   Inputs in(m);
+  const bool feet = state.range(0) != 0;
   for (auto _ : state) {
     forwardKinematics(m, in.data, in.q);
-    footKinematics(m, in.data);
-    rnea(m, in.data, in.v, in.a, in.F);
+    if (feet) {
+      footKinematics(m, in.data);
+      rnea(m, in.data, in.v, in.a, in.F);
+    } else {
+      rnea(m, in.data, in.v, in.a);
+    }
     benchmark::DoNotOptimize(in.data.tau.data());
   }
 }
-BENCHMARK(BM_RneaFromConfiguration);
+BENCHMARK(BM_RneaFromConfiguration)->ArgName("foot_forces")->Arg(0)->Arg(1);
 
 void BM_RneaDerivativesFromConfiguration(benchmark::State& state) {
   const Model& m = quadruped();
   Inputs in(m);
+  const bool feet = state.range(0) != 0;
   for (auto _ : state) {
     forwardKinematics(m, in.data, in.q);
-    footKinematics(m, in.data);
-    rneaDerivatives(m, in.data, in.v, in.a, in.F);
+    if (feet) {
+      footKinematics(m, in.data);
+      rneaDerivatives(m, in.data, in.v, in.a, in.F);
+    } else {
+      rneaDerivatives(m, in.data, in.v, in.a);
+    }
     benchmark::DoNotOptimize(in.data.dtau_dq.data());
   }
 }
-BENCHMARK(BM_RneaDerivativesFromConfiguration);
+BENCHMARK(BM_RneaDerivativesFromConfiguration)->ArgName("foot_forces")->Arg(0)->Arg(1);
 
 void BM_FootVelocityDerivative(benchmark::State& state) {
   const Model& m = quadruped();

@@ -12,13 +12,13 @@ void crba(const Model& model, Data& data) {
     const Mat6& Ic = data.oIc[i];
     // F_k = Ic_i S_k; M(k, subtree) = S_k^T F over the subtree's DoFs.
     for (int k = dofs.first; k < dofs.first + dofs.count; ++k) data.dFda.col(k).noalias() = Ic * data.J.col(k);
+    // Row k from the diagonal on, and column k from its transpose (M is symmetric).
     for (int k = dofs.first; k < dofs.first + dofs.count; ++k) {
       const Vec6 S = data.J.col(k);
-      for (int j = dofs.first; j < dofs.first + dofs.subtree; ++j) data.M(k, j) = S.dot(data.dFda.col(j));
+      for (int j = k; j < dofs.first + dofs.subtree; ++j) data.M(j, k) = data.M(k, j) = S.dot(data.dFda.col(j));
     }
     if (i > 0) data.oIc[model.body(i).parent] += Ic;
   }
-  detail::mirrorTreeEntries(data, data.M);
 }
 
 }  // namespace glissade

@@ -1,15 +1,18 @@
 #include "glissade/dynamics/rnea.hpp"
 
+#include "foot_wrenches.hpp"
+
 namespace glissade {
 
-void rnea(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& v,
-          const Eigen::Ref<const Eigen::VectorXd>& a) {
-  const int nb = model.nbodies();
-  // Forward: twists and accelerations (minus gravity) in the world frame.
+namespace {
+
+// Twists and accelerations (minus gravity) in the world frame, and the body forces they need.
+void forwardPass(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& v,
+                 const Eigen::Ref<const Eigen::VectorXd>& a) {
   data.ov[0].noalias() = data.J.leftCols<6>() * v.head<6>();
   data.oa[0].noalias() = data.J.leftCols<6>() * a.head<6>();
   data.oa[0].head<3>() -= model.gravity();
-  for (int i = 0; i < nb; ++i) {
+  for (int i = 0; i < model.nbodies(); ++i) {
     if (i > 0) {
       const int k = Model::velocityIndex(i);
       const int p = model.body(i).parent;
@@ -21,8 +24,11 @@ void rnea(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd
     data.of[i].noalias() = data.oI[i] * data.oa[i];
     data.of[i] += crossForce(data.ov[i], data.oh[i]);
   }
-  // Backward: accumulate subtree forces and project on the joint axes.
-  for (int i = nb - 1; i > 0; --i) {
+}
+
+// Subtree forces accumulated towards the root and projected on the joint axes.
+void backwardPass(const Model& model, Data& data) {
+  for (int i = model.nbodies() - 1; i > 0; --i) {
     const int k = Model::velocityIndex(i);
     data.tau[k] = data.J.col(k).dot(data.of[i]);
     data.of[model.body(i).parent] += data.of[i];
@@ -30,10 +36,19 @@ void rnea(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd
   data.tau.head<6>().noalias() = data.J.leftCols<6>().transpose() * data.of[0];
 }
 
+}  // namespace
+
+void rnea(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& v,
+          const Eigen::Ref<const Eigen::VectorXd>& a) {
+  forwardPass(model, data, v, a);
+  backwardPass(model, data);
+}
+
 void rnea(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& v,
           const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>& footForces) {
-  rnea(model, data, v, a);
-  data.tau.noalias() -= data.footJacobian.transpose() * footForces;
+  forwardPass(model, data, v, a);
+  detail::subtractFootWrenches(model, data, footForces);  // tau -= J^T F without forming it
+  backwardPass(model, data);
 }
 
 void nonlinearEffects(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& v,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "foot_wrenches.hpp"
 #include "tree_sparsity.hpp"
 
 namespace glissade {
@@ -165,14 +166,11 @@ void derivatives(const Model& model, Data& data, const Eigen::Ref<const Eigen::V
   if (feet) {
     // One fill of the contiguous composites (per-body fills compile to slow short `rep stos`).
     std::fill(data.oCc.front().data(), data.oCc.back().data() + data.oCc.back().size(), 0.0);
+    detail::subtractFootWrenches(model, data, *footForces);
     for (int f = 0; f < model.nfeet(); ++f) {
       const int body = model.feet()[f].body;
-      const Vec3 F = footForces->segment<3>(3 * f);
+      const Mat3 Fx = skew(footForces->segment<3>(3 * f));
       const Vec3 p = data.footPosition.col(f);
-      Vec6& fb = data.of[body];
-      fb.head<3>() -= F;
-      fb.tail<3>() -= p.cross(F);
-      const Mat3 Fx = skew(F);
       data.oCc[body].topRows<3>() -= Fx;
       data.oCc[body].bottomRows<3>().noalias() -= skew(p) * Fx;
     }

@@ -16,12 +16,4 @@ inline BodyDofs bodyDofs(const Model& model, int i) {
   return i == 0 ? BodyDofs{0, 6, model.nv()} : BodyDofs{Model::velocityIndex(i), 1, model.subtreeSize(i)};
 }
 
-/// A(k, a) = A(a, k) for every DoF k and each of its ancestors a: completes a symmetric matrix
-/// of which the rows of every DoF over its subtree are known.
-inline void mirrorTreeEntries(const Data& data, Eigen::MatrixXd& A) {
-  const int nv = static_cast<int>(A.rows());
-  for (int k = 1; k < nv; ++k)
-    for (int o = data.ancestorStart[k]; o < data.ancestorStart[k + 1]; ++o) A(k, data.ancestors[o]) = A(data.ancestors[o], k);
-}
-
 }  // namespace glissade::detail
