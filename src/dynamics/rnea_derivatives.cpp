@@ -49,9 +49,14 @@ void backwardStep(const Model& model, Data& data, int i, bool feet) {
   using MatN6 = Eigen::Matrix<double, N, 6>;
   using MatN3 = Eigen::Matrix<double, N, 3>;
   // The base's dV/dq is zero and its dA/dq = ((-g) x w_k, 0) is linear: only that part enters.
+  // Its first three DoFs translate: no angular motion, no dA/dq, and tau does not depend on them
+  // (columns 0-2 of d tau/dq are zero). Products with angular parts and with dA/dq therefore take
+  // the last NA DoFs only, from `turning` on: the base's rotations, or the joint's one DoF.
   constexpr bool base = N == 6;
+  constexpr int NA = base ? 3 : 1;
+  using MatA3 = Eigen::Matrix<double, NA, 3>;
   const detail::BodyDofs dofs = detail::bodyDofs(model, i);
-  const int first = dofs.first, end = first + N, subtreeEnd = first + dofs.subtree;
+  const int first = dofs.first, end = first + N, subtreeEnd = first + dofs.subtree, turning = end - NA;
   const Mat6& Ic = data.oIc[i];
   const Matrix63& Bc = data.oBc[i];
   const Matrix63& Cc = data.oCc[i];
@@ -59,18 +64,19 @@ void backwardStep(const Model& model, Data& data, int i, bool feet) {
   // Local copies; their 3-row parts are copied from the workspace, not from these copies (a
   // 16-byte load across halves just stored stalls on store forwarding).
   const Mat6N S = data.J.middleCols<N>(first);
-  const MatN3 SaT = data.J.middleCols<N>(first).template bottomRows<3>().transpose();
+  const MatA3 SaT = data.J.middleCols<NA>(turning).template bottomRows<3>().transpose();
   const Mat6N dAq = data.dAdq.middleCols<N>(first), dAv = data.dAdv.middleCols<N>(first);
-  const MatN3 dAqLinT = data.dAdq.middleCols<N>(first).template topRows<3>().transpose();
+  const MatA3 dAqLinT = data.dAdq.middleCols<NA>(turning).template topRows<3>().transpose();
   const MatN3 dVT = data.dVdq.middleCols<N>(first).template bottomRows<3>().transpose();
   data.tau.segment<N>(first).noalias() = S.transpose() * Fi;
   data.dFda.middleCols<N>(first).noalias() = Ic * S;
-  if constexpr (base)
-    data.dFdq.middleCols<N>(first).noalias() = Ic.template leftCols<3>() * dAqLinT.transpose();
+  if constexpr (base)  // (the translating columns are not read)
+    data.dFdq.middleCols<NA>(turning).noalias() = Ic.template leftCols<3>() * dAqLinT.transpose();
   else
     data.dFdq.middleCols<N>(first).noalias() = Ic * dAq + Bc * dVT.transpose();
-  if (feet) data.dFdq.middleCols<N>(first).noalias() += Cc * SaT.transpose();
-  data.dFdv.middleCols<N>(first).noalias() = Ic * dAv + Bc * SaT.transpose();
+  if (feet) data.dFdq.middleCols<NA>(turning).noalias() += Cc * SaT.transpose();
+  data.dFdv.middleCols<N>(first).noalias() = Ic * dAv;
+  data.dFdv.middleCols<NA>(turning).noalias() += Bc * SaT.transpose();
   if constexpr (!base) {  // S^T Bc and S^T Cc, for the DoFs above (the base has none)
     data.dIcJ.middleCols<N>(first).noalias() = Bc.transpose() * S;
     if (feet) data.dCcJ.middleCols<N>(first).noalias() = Cc.transpose() * S;
@@ -81,24 +87,31 @@ void backwardStep(const Model& model, Data& data, int i, bool feet) {
     const Eigen::Matrix<double, N, 1> m = ST * data.dFda.col(j);
     data.M.col(j).segment<N>(first) = m;
     if (j >= end) data.M.row(j).segment<N>(first) = m.transpose();  // symmetric
-    data.dtau_dq.col(j).segment<N>(first).noalias() = ST * data.dFdq.col(j);
+    if (base && j < turning)
+      data.dtau_dq.col(j).segment<N>(first).setZero();
+    else
+      data.dtau_dq.col(j).segment<N>(first).noalias() = ST * data.dFdq.col(j);
     data.dtau_dv.col(j).segment<N>(first).noalias() = ST * data.dFdv.col(j);
   }
   if constexpr (base)  // the base's own block: its lower triangle from the upper one
     for (int c = 0; c < N; ++c)
       for (int r = c + 1; r < N; ++r) data.M(first + r, first + c) = data.M(first + c, first + r);
   const MatN6 dAvT = dAv.transpose();
+  // The rows below keep N entries, the translating ones too: a 3-row product would round its
+  // last entry differently (Eigen's scalar tail), and with it the optimized plans.
+  const MatN3 SaTFull = data.J.middleCols<N>(first).template bottomRows<3>().transpose();
+  const MatN3 dAqLinTFull = data.dAdq.middleCols<N>(first).template topRows<3>().transpose();
   for (int j = end; j < subtreeEnd; ++j) {
     const Vec6 Fa = data.dFda.col(j);
     const Vec3 Bt = data.dIcJ.col(j);
     Eigen::Matrix<double, N, 1> rowQ;
     if constexpr (base)
-      rowQ.noalias() = dAqLinT * Fa.template head<3>();
+      rowQ.noalias() = dAqLinTFull * Fa.template head<3>();
     else
       rowQ.noalias() = dAq.transpose() * Fa + dVT * Bt;
-    if (feet) rowQ.noalias() += SaT * data.dCcJ.col(j);
+    if (feet) rowQ.noalias() += SaTFull * data.dCcJ.col(j);
     data.dtau_dq.row(j).segment<N>(first) = rowQ.transpose();
-    data.dtau_dv.row(j).segment<N>(first) = (dAvT * Fa + SaT * Bt).transpose();
+    data.dtau_dv.row(j).segment<N>(first) = (dAvT * Fa + SaTFull * Bt).transpose();
   }
   if constexpr (!base) {  // the rotation of the subtree's force, for the DoFs above
     data.dFdq.col(first) += crossForce(S, Fi);
