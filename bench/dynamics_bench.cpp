@@ -44,16 +44,27 @@ void BM_ForwardKinematics(benchmark::State& state) {
 }
 BENCHMARK(BM_ForwardKinematics);
 
-// Argument foot_forces: 0 without, 1 with the ground forces on the four feet.
+// RNEA and its derivatives, with the ground forces on the four feet or without them.
+void rneaKernel(const Model& m, Inputs& in, bool feet) {
+  if (feet)
+    rnea(m, in.data, in.v, in.a, in.F);
+  else
+    rnea(m, in.data, in.v, in.a);
+}
+void rneaDerivativesKernel(const Model& m, Inputs& in, bool feet) {
+  if (feet)
+    rneaDerivatives(m, in.data, in.v, in.a, in.F);
+  else
+    rneaDerivatives(m, in.data, in.v, in.a);
+}
+
+// Argument foot_forces: 0 without, 1 with.
 void BM_Rnea(benchmark::State& state) {
   const Model& m = quadruped();
   Inputs in(m);
   const bool feet = state.range(0) != 0;
   for (auto _ : state) {
-    if (feet)
-      rnea(m, in.data, in.v, in.a, in.F);
-    else
-      rnea(m, in.data, in.v, in.a);
+    rneaKernel(m, in, feet);
     benchmark::DoNotOptimize(in.data.tau.data());
   }
 }
@@ -64,10 +75,7 @@ void BM_RneaDerivatives(benchmark::State& state) {
   Inputs in(m);
   const bool feet = state.range(0) != 0;
   for (auto _ : state) {
-    if (feet)
-      rneaDerivatives(m, in.data, in.v, in.a, in.F);
-    else
-      rneaDerivatives(m, in.data, in.v, in.a);
+    rneaDerivativesKernel(m, in, feet);
     benchmark::DoNotOptimize(in.data.dtau_dq.data());
   }
 }
@@ -76,18 +84,18 @@ BENCHMARK(BM_RneaDerivatives)->ArgName("foot_forces")->Arg(0)->Arg(1);
 // The same pairs from the configuration, kinematics included (the scope of Pinocchio's rnea and
 // computeRNEADerivatives, which compute the joint placements themselves); with foot forces, foot
 // kinematics too.
+void kinematics(const Model& m, Inputs& in, bool feet) {
+  forwardKinematics(m, in.data, in.q);
+  if (feet) footKinematics(m, in.data);
+}
+
 void BM_RneaFromConfiguration(benchmark::State& state) {
   const Model& m = quadruped();
   Inputs in(m);
   const bool feet = state.range(0) != 0;
   for (auto _ : state) {
-    forwardKinematics(m, in.data, in.q);
-    if (feet) {
-      footKinematics(m, in.data);
-      rnea(m, in.data, in.v, in.a, in.F);
-    } else {
-      rnea(m, in.data, in.v, in.a);
-    }
+    kinematics(m, in, feet);
+    rneaKernel(m, in, feet);
     benchmark::DoNotOptimize(in.data.tau.data());
   }
 }
@@ -98,13 +106,8 @@ void BM_RneaDerivativesFromConfiguration(benchmark::State& state) {
   Inputs in(m);
   const bool feet = state.range(0) != 0;
   for (auto _ : state) {
-    forwardKinematics(m, in.data, in.q);
-    if (feet) {
-      footKinematics(m, in.data);
-      rneaDerivatives(m, in.data, in.v, in.a, in.F);
-    } else {
-      rneaDerivatives(m, in.data, in.v, in.a);
-    }
+    kinematics(m, in, feet);
+    rneaDerivativesKernel(m, in, feet);
     benchmark::DoNotOptimize(in.data.dtau_dq.data());
   }
 }

@@ -54,7 +54,6 @@ void backwardStep(const Model& model, Data& data, int i, bool feet) {
   // the last NA DoFs only, from `turning` on: the base's rotations, or the joint's one DoF.
   constexpr bool base = N == 6;
   constexpr int NA = base ? 3 : 1;
-  using MatA3 = Eigen::Matrix<double, NA, 3>;
   const detail::BodyDofs dofs = detail::bodyDofs(model, i);
   const int first = dofs.first, end = first + N, subtreeEnd = first + dofs.subtree, turning = end - NA;
   const Mat6& Ic = data.oIc[i];
@@ -64,9 +63,11 @@ void backwardStep(const Model& model, Data& data, int i, bool feet) {
   // Local copies; their 3-row parts are copied from the workspace, not from these copies (a
   // 16-byte load across halves just stored stalls on store forwarding).
   const Mat6N S = data.J.middleCols<N>(first);
-  const MatA3 SaT = data.J.middleCols<NA>(turning).template bottomRows<3>().transpose();
+  const MatN3 SaTAll = data.J.middleCols<N>(first).template bottomRows<3>().transpose();
   const Mat6N dAq = data.dAdq.middleCols<N>(first), dAv = data.dAdv.middleCols<N>(first);
-  const MatA3 dAqLinT = data.dAdq.middleCols<NA>(turning).template topRows<3>().transpose();
+  const MatN3 dAqLinTAll = data.dAdq.middleCols<N>(first).template topRows<3>().transpose();
+  const auto SaT = SaTAll.template bottomRows<NA>();
+  const auto dAqLinT = dAqLinTAll.template bottomRows<NA>();
   const MatN3 dVT = data.dVdq.middleCols<N>(first).template bottomRows<3>().transpose();
   data.tau.segment<N>(first).noalias() = S.transpose() * Fi;
   data.dFda.middleCols<N>(first).noalias() = Ic * S;
@@ -99,19 +100,17 @@ void backwardStep(const Model& model, Data& data, int i, bool feet) {
   const MatN6 dAvT = dAv.transpose();
   // The rows below keep N entries, the translating ones too: a 3-row product would round its
   // last entry differently (Eigen's scalar tail), and with it the optimized plans.
-  const MatN3 SaTFull = data.J.middleCols<N>(first).template bottomRows<3>().transpose();
-  const MatN3 dAqLinTFull = data.dAdq.middleCols<N>(first).template topRows<3>().transpose();
   for (int j = end; j < subtreeEnd; ++j) {
     const Vec6 Fa = data.dFda.col(j);
     const Vec3 Bt = data.dIcJ.col(j);
     Eigen::Matrix<double, N, 1> rowQ;
     if constexpr (base)
-      rowQ.noalias() = dAqLinTFull * Fa.template head<3>();
+      rowQ.noalias() = dAqLinTAll * Fa.template head<3>();
     else
       rowQ.noalias() = dAq.transpose() * Fa + dVT * Bt;
-    if (feet) rowQ.noalias() += SaTFull * data.dCcJ.col(j);
+    if (feet) rowQ.noalias() += SaTAll * data.dCcJ.col(j);
     data.dtau_dq.row(j).segment<N>(first) = rowQ.transpose();
-    data.dtau_dv.row(j).segment<N>(first) = (dAvT * Fa + SaTFull * Bt).transpose();
+    data.dtau_dv.row(j).segment<N>(first) = (dAvT * Fa + SaTAll * Bt).transpose();
   }
   if constexpr (!base) {  // the rotation of the subtree's force, for the DoFs above
     data.dFdq.col(first) += crossForce(S, Fi);
