@@ -25,9 +25,9 @@ struct Inputs {
     q = randomConfiguration(m, rng);
     v = Eigen::VectorXd::NullaryExpr(m.nv(), [&] { return n(rng); });
     a = Eigen::VectorXd::NullaryExpr(m.nv(), [&] { return n(rng); });
-    F = Eigen::VectorXd::NullaryExpr(3 * m.nfeet(), [&] { return 50.0 * n(rng); });
+    F = Eigen::VectorXd::NullaryExpr(3 * m.ncontacts(), [&] { return 50.0 * n(rng); });
     forwardKinematics(m, data, q);
-    footKinematics(m, data);
+    contactKinematics(m, data);
     crba(m, data);
   }
   Data data;
@@ -86,7 +86,7 @@ BENCHMARK(BM_RneaDerivatives)->ArgName("foot_forces")->Arg(0)->Arg(1);
 // kinematics too.
 void kinematics(const Model& m, Inputs& in, bool feet) {
   forwardKinematics(m, in.data, in.q);
-  if (feet) footKinematics(m, in.data);
+  if (feet) contactKinematics(m, in.data);
 }
 
 void BM_RneaFromConfiguration(benchmark::State& state) {
@@ -117,8 +117,8 @@ void BM_FootVelocityDerivative(benchmark::State& state) {
   const Model& m = quadruped();
   Inputs in(m);
   for (auto _ : state) {
-    footVelocityDerivative(m, in.data, in.v);
-    benchmark::DoNotOptimize(in.data.dFootVelocity_dq.data());
+    contactVelocityDerivative(m, in.data, in.v);
+    benchmark::DoNotOptimize(in.data.dContactVelocity_dq.data());
   }
 }
 BENCHMARK(BM_FootVelocityDerivative);

@@ -16,7 +16,7 @@
 
 #include "bench_robots.hpp"
 #include "glissade/model/data.hpp"
-#include "glissade/ocp/initial_guess.hpp"
+#include "glissade/problem/initial_guess.hpp"
 #include "glissade/sim/mjcf.hpp"
 #include "glissade/sim/mujoco_model.hpp"
 #include "glissade/sim/mujoco_state.hpp"
@@ -33,7 +33,7 @@ struct Standing {
   explicit Standing(const Model& m) : x(Eigen::VectorXd::Zero(m.nq() + m.nv())), uHat(m.nu()), u(m.nu()) {
     x.head(m.nq()) = m.qNominal();
     x[2] += kPressed;
-    uHat = gravityCompensation(m, x.head(m.nq()));
+    uHat = gravityCompensation(m, x.head(m.nq()), FlatGround(0.0));
     unsaturateInput(uHat, m.effortLimit(), u);
   }
   Eigen::VectorXd x;
@@ -99,7 +99,7 @@ struct Mujoco {
     MjcfOptions o;
     o.timestep = kDt;
     o.friction = 0.7;
-    o.groundHeight = 0.0;
+    o.ground = FlatGround(0.0).geometry();
     o.ellipticCones = true;
     return o;
   }

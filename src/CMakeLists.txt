@@ -1,5 +1,5 @@
 # Modules in dependency order; each defines glissade_<module> (io also glissade_io_base).
-foreach(module io numerics model dynamics contact stepper solver ocp sim mpc report)
+foreach(module io numerics model dynamics contact stepper problem solver sim mpc report)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
     if(TARGET glissade_${module})

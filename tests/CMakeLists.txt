@@ -26,11 +26,11 @@ endfunction()
 
 # Test-only helpers (allocation counter, random trees); finite differences live in the library.
 add_library(glissade_testing STATIC support/allocation_counter.cpp support/random_model.cpp
-  support/command_runner.cpp)
+  support/command_runner.cpp support/dome_ground.cpp)
 target_include_directories(glissade_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(glissade_testing PUBLIC glissade_model GTest::gtest)
+target_link_libraries(glissade_testing PUBLIC glissade_contact GTest::gtest)
 
-foreach(module model dynamics contact stepper ocp solver mpc sim io report numerics apps)
+foreach(module model dynamics contact stepper problem solver mpc sim io report numerics apps)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -2,7 +2,7 @@
 // Time per iLQR iteration of the locomotion problem, split into its phases, per horizon and
 // thread count.
 //
-// The problem is built like a scenario's (io/optimization.cpp): a LocomotionProblem at dt = 0.01 s
+// The problem is built like a scenario's (io/optimization.cpp): a StageProblem at dt = 0.01 s
 // with the emerging-gait costs (scenarios/emerging_gait.yaml: regularization towards the resting
 // pose, input cost, a goal 0.5 m ahead) from the robot's nominal pose at rest, and the standing,
 // gravity-compensating initial guess. The solver runs `warm-up + K` iterations with the stopping
@@ -25,8 +25,10 @@
 #include "glissade/io/atomic_file.hpp"
 #include "glissade/io/input_error.hpp"
 #include "glissade/model/robot_loader.hpp"
-#include "glissade/ocp/initial_guess.hpp"
-#include "glissade/ocp/locomotion_problem.hpp"
+#include "glissade/problem/initial_guess.hpp"
+#include "glissade/problem/stage_problem.hpp"
+#include "glissade/problem/terms/control_term.hpp"
+#include "glissade/problem/terms/state_term.hpp"
 #include "glissade/solver/ilqr.hpp"
 
 namespace glissade::cli {
@@ -63,14 +65,16 @@ Eigen::VectorXd stateWeights(const Model& m, double position, const Vec3& basePo
   return w;
 }
 
-// The emerging-gait costs of scenarios/emerging_gait.yaml for any robot.
-CostModel emergingGaitCosts(const Model& m, const Eigen::VectorXd& rest) {
-  CostModel c;
-  c.regularization = {"regularization", rest, stateWeights(m, 10.0, Vec3::UnitZ(), 10.0, 1.0, 0.1, 0.1, 0.01), {}};
-  c.inputWeights = Eigen::VectorXd::Constant(m.nu(), 1e-3);
+// The emerging-gait costs of scenarios/emerging_gait.yaml for any robot (a softer goal).
+ScenarioCosts emergingGaitCosts(const Model& m, const Eigen::VectorXd& rest) {
+  ScenarioCosts c;
+  c.running.add({"regularization", std::make_shared<const StateTerm>(m, rest),
+                 Activation::quadratic(stateWeights(m, 10.0, Vec3::UnitZ(), 10.0, 1.0, 0.1, 0.1, 0.01)), {}});
+  c.running.add({"input", std::make_shared<const ControlTerm>(m), Activation::quadratic(Eigen::VectorXd::Constant(m.nu(), 1e-3)), {}});
   Eigen::VectorXd goal = rest;
   goal[0] += 0.5;
-  c.goal = {"goal", goal, stateWeights(m, 2000.0, Vec3::Ones(), 500.0, 0.0, 50.0, 50.0, 0.0), {}};
+  c.terminal.add({"goal", std::make_shared<const StateTerm>(m, goal),
+                  Activation::quadratic(stateWeights(m, 2000.0, Vec3::Ones(), 500.0, 0.0, 50.0, 50.0, 0.0)), {}});
   return c;
 }
 
@@ -83,14 +87,16 @@ BenchRun run(const Model& model, double horizon, int threads, int iterations) {
   x0.head(model.nq()) = model.qNominal();
   StepperOptions stepper;
   stepper.dt = kDt;
-  const LocomotionProblem problem(model, stepper, emergingGaitCosts(model, x0), r.knots);
+  const ScenarioCosts costs = emergingGaitCosts(model, x0);
+  const StageProblem problem(model, stepper, costs.running, costs.terminal, r.knots);
   SolverOptions options;
   options.maxIterations = kWarmUp + iterations;
   options.threads = threads;
   options.costTolerance = 0.0;
   options.expectedDecreaseTolerance = 0.0;
   IlqrSolver solver(problem, options);
-  const StandingGuess guess = standingGuess(model, x0, InitialGuess::GravityCompensation, r.knots, stepper.saturateInputs);
+  const StandingGuess guess = standingGuess(model, x0, InitialGuess::GravityCompensation, r.knots, stepper.saturateInputs,
+                                            *stepper.contact.ground);
   r.status = toString(solver.solve(x0, WarmStart{guess.us, guess.xs, guess.Ks}));
   const auto stats = solver.iterations();
   if (!stats.empty()) r.rolloutMs = stats[0].rolloutMs;

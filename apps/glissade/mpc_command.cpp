@@ -37,8 +37,9 @@ void print(const MpcReport& r, const std::string& scenario) {
   std::printf("\ncompute [ms]: median %.2f, p95 %.2f, max %.2f; %.1f%% within the period (%d overruns): %s\n",
               c.ms.median, c.ms.p95, c.ms.max, 100.0 * c.realtimeShare, c.overruns,
               c.keptUp ? "keeps up in real time" : "would NOT keep up in real time");
-  std::printf("feet unloaded (< 1%% of the weight), longest run in updates:");
-  for (const FootContactReport& f : r.feet) std::printf(" %s %d (planned %d);", f.foot.c_str(), f.longestUnloaded, f.plannedLongestUnloaded);
+  std::printf("contacts unloaded (< 1%% of the weight), longest run in updates:");
+  for (const ContactLoadReport& f : r.contacts)
+    std::printf(" %s %d (planned %d);", f.contact.c_str(), f.longestUnloaded, f.plannedLongestUnloaded);
   if (r.diverged)
     std::printf("\nSIMULATION BROKE DOWN\n");
   else if (r.fell)

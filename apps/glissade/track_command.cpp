@@ -57,8 +57,8 @@ void print(const Model& model, const TrackingReport& r, const std::string& scena
   std::printf("joint error [rad]: mean %.4f, median %.4f, p95 %.4f, max %.4f; torque clipped on %.1f%% of the ticks\n",
               e.mean, e.median, e.p95, e.max, 100.0 * r.saturatedFraction);
   std::printf("normal force:");
-  for (const FootForceReport& f : r.feet) {
-    std::printf(" %s rms %.1f N", f.foot.c_str(), f.rmsError);
+  for (const ContactForceReport& f : r.contacts) {
+    std::printf(" %s rms %.1f N", f.contact.c_str(), f.rmsError);
     if (f.correlation) std::printf(" (r %.2f)", *f.correlation);
     std::printf(";");
   }

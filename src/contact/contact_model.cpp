@@ -21,7 +21,7 @@ const char* invalidContactOption(const ContactOptions& o) {
   if (!std::isfinite(o.c1)) return "c1 must be finite";
   if (!(std::isfinite(o.c2) && o.c2 >= 0.0)) return "c2 must be finite and >= 0";
   if (!(std::isfinite(o.c3) && o.c3 > 0.0)) return "c3 must be finite and > 0";
-  if (!std::isfinite(o.groundHeight)) return "groundHeight must be finite";
+  if (!o.ground) return "ground must be set";
   if (o.friction != FrictionModel::Relaxed && o.friction != FrictionModel::Coulomb) {
     return "friction must be Relaxed or Coulomb";
   }
@@ -38,10 +38,6 @@ ValueAndDerivative complementarityCorrection(double gap, const ContactOptions& o
 ValueAndDerivative driftCompensation(double gap, double dt, const ContactOptions& o) {
   if (!o.driftCompensation || !(gap < 0.0)) return {0.0, 0.0};
   return {gap / dt, 1.0 / dt};
-}
-
-double groundGap(double centreHeight, double radius, const ContactOptions& o) {
-  return centreHeight - radius - o.groundHeight;
 }
 
 void addContactTerms(const Eigen::Ref<const Eigen::VectorXd>& gaps, double dt,

@@ -63,14 +63,14 @@ void forwardKinematics(const Model& model, Data& data, const Eigen::Ref<const Ei
   }
 }
 
-void footKinematics(const Model& model, Data& data) {
-  data.footJacobian.setZero();
-  for (int f = 0; f < model.nfeet(); ++f) {
-    const FootSpec& foot = model.feet()[f];
+void contactKinematics(const Model& model, Data& data) {
+  data.contactJacobian.setZero();
+  for (int f = 0; f < model.ncontacts(); ++f) {
+    const ContactPoint& foot = model.contacts()[f];
     const Vec3 p = data.oMi[foot.body].apply(foot.offset);
-    data.footPosition.col(f) = p;
+    data.contactPosition.col(f) = p;
     for (int k : model.supportDofs(foot.body))
-      data.footJacobian.block<3, 1>(3 * f, k) = data.J.col(k).head<3>() + data.J.col(k).tail<3>().cross(p);
+      data.contactJacobian.block<3, 1>(3 * f, k) = data.J.col(k).head<3>() + data.J.col(k).tail<3>().cross(p);
   }
 }
 

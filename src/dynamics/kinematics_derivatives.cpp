@@ -2,12 +2,12 @@
 
 namespace glissade {
 
-void footVelocityDerivative(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& v) {
-  data.dFootVelocity_dq.setZero();
-  for (int f = 0; f < model.nfeet(); ++f) {
-    const FootSpec& foot = model.feet()[f];
+void contactVelocityDerivative(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& v) {
+  data.dContactVelocity_dq.setZero();
+  for (int f = 0; f < model.ncontacts(); ++f) {
+    const ContactPoint& foot = model.contacts()[f];
     const std::vector<int>& support = model.supportDofs(foot.body);
-    const Vec3 p = data.footPosition.col(f);
+    const Vec3 p = data.contactPosition.col(f);
     // Twist of the foot's body.
     Vec6 vb = data.J.leftCols<6>() * v.head<6>();
     for (std::size_t s = 6; s < support.size(); ++s) vb += data.J.col(support[s]) * v[support[s]];
@@ -22,19 +22,19 @@ void footVelocityDerivative(const Model& model, Data& data, const Eigen::Ref<con
         else vParent = data.J.leftCols<6>() * v.head<6>();
       }
       const Vec6 w = crossMotion(data.J.col(m), vb - vParent);
-      const Vec3 Jm = data.footJacobian.block<3, 1>(3 * f, m);
-      data.dFootVelocity_dq.block<3, 1>(3 * f, m) = w.head<3>() + w.tail<3>().cross(p) + wb.cross(Jm);
+      const Vec3 Jm = data.contactJacobian.block<3, 1>(3 * f, m);
+      data.dContactVelocity_dq.block<3, 1>(3 * f, m) = w.head<3>() + w.tail<3>().cross(p) + wb.cross(Jm);
     }
   }
 }
 
-void footForceDerivative(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& footForces) {
-  data.dFootForce_dq.setZero();
-  for (int f = 0; f < model.nfeet(); ++f) {
-    const FootSpec& foot = model.feet()[f];
+void contactForceDerivative(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& contactForces) {
+  data.dContactForce_dq.setZero();
+  for (int f = 0; f < model.ncontacts(); ++f) {
+    const ContactPoint& foot = model.contacts()[f];
     const std::vector<int>& support = model.supportDofs(foot.body);
-    const Vec3 p = data.footPosition.col(f);
-    const Vec3 F = footForces.segment<3>(3 * f);
+    const Vec3 p = data.contactPosition.col(f);
+    const Vec3 F = contactForces.segment<3>(3 * f);
     const Vec3 pxF = p.cross(F);
     const int n = static_cast<int>(support.size());
     for (int a = 0; a < n; ++a) {      // row: column k of J
@@ -44,13 +44,13 @@ void footForceDerivative(const Model& model, Data& data, const Eigen::Ref<const 
       for (int b = 0; b < n; ++b) {    // derivative direction m
         const int m = support[b];
         // F . (w_k x J_m): the foot point moves.
-        double value = data.footJacobian.block<3, 1>(3 * f, m).dot(Fxwk);
+        double value = data.contactJacobian.block<3, 1>(3 * f, m).dot(Fxwk);
         // m supports k: all base DoFs support each other; a joint supports the DoFs after it.
         if (b < 6 || b < a) {
           const Vec6 X = crossMotion(data.J.col(m), Sk);
           value += F.dot(X.head<3>()) + X.tail<3>().dot(pxF);
         }
-        data.dFootForce_dq(k, m) += value;
+        data.dContactForce_dq(k, m) += value;
       }
     }
   }

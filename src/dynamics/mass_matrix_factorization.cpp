@@ -77,23 +77,24 @@ void solveLRows(const Model& model, const Data& data, Eigen::Ref<Eigen::MatrixXd
       subtractScaled(B.rows(), data.L[o], B.col(data.ancestors[o]).data(), B.col(k).data());
 }
 
-void delassusMatrix(const Model& model, const Data& data, Eigen::Ref<Eigen::MatrixXd> JL, Eigen::Ref<Eigen::MatrixXd> G) {
-  JL = data.footJacobian;
-  const int nf = model.nfeet();
-  // JL = J L^-1 foot by foot on the support S of the foot's body: DoF S[d] has the ancestors S[0..d).
+void delassusMatrix(const Model& model, const Data& data, const Eigen::Ref<const Eigen::MatrixXd>& J,
+                    Eigen::Ref<Eigen::MatrixXd> JL, Eigen::Ref<Eigen::MatrixXd> G) {
+  JL = J;
+  const int nf = model.ncontacts();
+  // JL = J L^-1 contact by contact on the support S of the contact's body: DoF S[d] has the ancestors S[0..d).
   for (int f = 0; f < nf; ++f) {
-    const std::vector<int>& S = model.supportDofs(model.feet()[f].body);
+    const std::vector<int>& S = model.supportDofs(model.contacts()[f].body);
     for (int d = static_cast<int>(S.size()) - 1; d > 0; --d) {
       const Vec3 column = JL.block<3, 1>(3 * f, S[d]);
       const double* Lk = data.L.data() + data.ancestorStart[S[d]];
       for (int t = 0; t < d; ++t) JL.block<3, 1>(3 * f, S[t]) -= Lk[t] * column;
     }
   }
-  // G_fg = sum over the DoFs j supporting both feet (a common prefix of the supports) of JL_fj JL_gj^T / D_j.
+  // G_fg = sum over the DoFs j supporting both contacts (a common prefix of the supports) of JL_fj JL_gj^T / D_j.
   for (int f = 0; f < nf; ++f) {
-    const std::vector<int>& Sf = model.supportDofs(model.feet()[f].body);
+    const std::vector<int>& Sf = model.supportDofs(model.contacts()[f].body);
     for (int g = 0; g <= f; ++g) {
-      const std::vector<int>& Sg = model.supportDofs(model.feet()[g].body);
+      const std::vector<int>& Sg = model.supportDofs(model.contacts()[g].body);
       Mat3 Gfg = Mat3::Zero();
       for (std::size_t t = 0; t < Sf.size() && t < Sg.size() && Sf[t] == Sg[t]; ++t) {
         const int j = Sf[t];

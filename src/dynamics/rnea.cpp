@@ -1,6 +1,6 @@
 #include "glissade/dynamics/rnea.hpp"
 
-#include "foot_wrenches.hpp"
+#include "contact_wrenches.hpp"
 
 namespace glissade {
 
@@ -45,9 +45,9 @@ void rnea(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd
 }
 
 void rnea(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& v,
-          const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>& footForces) {
+          const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>& contactForces) {
   forwardPass(model, data, v, a);
-  detail::subtractFootWrenches(model, data, footForces);  // tau -= J^T F without forming it
+  detail::subtractFootWrenches(model, data, contactForces);  // tau -= J^T F without forming it
   backwardPass(model, data);
 }
 

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "foot_wrenches.hpp"
+#include "contact_wrenches.hpp"
 #include "tree_sparsity.hpp"
 
 namespace glissade {
@@ -142,9 +142,9 @@ void backwardStep(const Model& model, Data& data, int i, bool feet) {
 // For a joint, v_i x S_k = v_p x S_k (S_k x S_k = 0): dA/dv_k = 2 dV/dq_k, and the velocity
 // product of a_i is dV/dq_k qd_k. Only the angular part of a motion enters B and C.
 void derivatives(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& v,
-                 const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>* footForces) {
+                 const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>* contactForces) {
   const int nb = model.nbodies();
-  const bool feet = footForces != nullptr && model.nfeet() > 0;
+  const bool feet = contactForces != nullptr && model.ncontacts() > 0;
 
   // Forward pass: kinematics and the non-rigid parts of their variations.
   for (int i = 0; i < nb; ++i) {
@@ -178,11 +178,11 @@ void derivatives(const Model& model, Data& data, const Eigen::Ref<const Eigen::V
   if (feet) {
     // One fill of the contiguous composites (per-body fills compile to slow short `rep stos`).
     std::fill(data.oCc.front().data(), data.oCc.back().data() + data.oCc.back().size(), 0.0);
-    detail::subtractFootWrenches(model, data, *footForces);
-    for (int f = 0; f < model.nfeet(); ++f) {
-      const int body = model.feet()[f].body;
-      const Mat3 Fx = skew(footForces->segment<3>(3 * f));
-      const Vec3 p = data.footPosition.col(f);
+    detail::subtractFootWrenches(model, data, *contactForces);
+    for (int f = 0; f < model.ncontacts(); ++f) {
+      const int body = model.contacts()[f].body;
+      const Mat3 Fx = skew(contactForces->segment<3>(3 * f));
+      const Vec3 p = data.contactPosition.col(f);
       data.oCc[body].topRows<3>() -= Fx;
       data.oCc[body].bottomRows<3>().noalias() -= skew(p) * Fx;
     }
@@ -202,8 +202,8 @@ void rneaDerivatives(const Model& model, Data& data, const Eigen::Ref<const Eige
 
 void rneaDerivatives(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& v,
                      const Eigen::Ref<const Eigen::VectorXd>& a,
-                     const Eigen::Ref<const Eigen::VectorXd>& footForces) {
-  derivatives(model, data, v, a, &footForces);
+                     const Eigen::Ref<const Eigen::VectorXd>& contactForces) {
+  derivatives(model, data, v, a, &contactForces);
 }
 
 }  // namespace glissade

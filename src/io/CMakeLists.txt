@@ -4,4 +4,4 @@ add_library(glissade_io_base STATIC yaml_reader.cpp atomic_file.cpp)
 target_link_libraries(glissade_io_base PUBLIC glissade_headers yaml-cpp)
 
 add_library(glissade_io STATIC optimization.cpp plan_io.cpp scenario.cpp sweep.cpp)
-target_link_libraries(glissade_io PUBLIC glissade_io_base glissade_ocp glissade_model PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(glissade_io PUBLIC glissade_io_base glissade_problem glissade_solver glissade_model PRIVATE nlohmann_json::nlohmann_json)

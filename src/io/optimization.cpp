@@ -10,13 +10,13 @@
 
 namespace glissade {
 
-LocomotionProblem scenarioProblem(const Scenario& scenario) {
-  return LocomotionProblem(*scenario.model, scenario.stepper, scenario.costs, scenario.knots);
+StageProblem scenarioProblem(const Scenario& scenario) {
+  return StageProblem(*scenario.model, scenario.stepper, scenario.costs.running, scenario.costs.terminal, scenario.knots);
 }
 
 StandingGuess scenarioGuess(const Scenario& scenario) {
   return standingGuess(*scenario.model, scenario.x0, scenario.initialGuess, scenario.knots,
-                       scenario.stepper.saturateInputs);
+                       scenario.stepper.saturateInputs, *scenario.stepper.contact.ground);
 }
 
 SolverOptions scenarioSolverOptions(const Scenario& scenario, const OptimizeOptions& options) {
@@ -28,7 +28,7 @@ SolverOptions scenarioSolverOptions(const Scenario& scenario, const OptimizeOpti
 
 OptimizationOutcome optimizeScenario(const Scenario& scenario, const OptimizeOptions& options) {
   const Model& model = *scenario.model;
-  const LocomotionProblem problem = scenarioProblem(scenario);
+  const StageProblem problem = scenarioProblem(scenario);
   IlqrSolver solver(problem, scenarioSolverOptions(scenario, options));
   if (options.callback) solver.setCallback(options.callback);
   const StandingGuess guess = scenarioGuess(scenario);
@@ -93,16 +93,16 @@ std::string summaryToJson(const Scenario& scenario, const OptimizationOutcome& o
   json metrics;
   metrics["base_displacement"] = {m.baseDisplacement.x(), m.baseDisplacement.y(), m.baseDisplacement.z()};
   metrics["base_yaw_deg"] = m.baseYaw;
-  json feet = json::array();
-  for (int i = 0; i < model.nfeet(); ++i)
-    feet.push_back({{"name", model.feet()[i].name},
-                    {"lift_offs", m.liftOffCount[i]},
-                    {"max_clearance", m.maxClearance[i]},
-                    {"slip_distance", m.slipDistance[i]}});
-  metrics["feet"] = feet;
+  json contacts = json::array();
+  for (int i = 0; i < model.ncontacts(); ++i)
+    contacts.push_back({{"name", model.contact(i).name},
+                        {"lift_offs", m.liftOffCount[i]},
+                        {"max_clearance", m.maxClearance[i]},
+                        {"slip_distance", m.slipDistance[i]}});
+  metrics["contacts"] = contacts;
   json liftOffs = json::array();
   for (const LiftOff& l : m.liftOffs)
-    liftOffs.push_back({{"foot", model.feet()[l.foot].name}, {"start", l.start}, {"end", l.end}, {"clearance", l.clearance}});
+    liftOffs.push_back({{"contact", model.contact(l.contact).name}, {"start", l.start}, {"end", l.end}, {"clearance", l.clearance}});
   metrics["lift_off_events"] = liftOffs;
   metrics["slip_distance"] = m.totalSlipDistance;
   metrics["loaded_slip_distance"] = m.loadedSlipDistance;

@@ -1,5 +1,7 @@
 #include "glissade/io/plan_io.hpp"
 
+#include <cmath>
+#include <memory>
 #include <optional>
 
 #include <nlohmann/json.hpp>
@@ -28,7 +30,7 @@ json columns(const Matrix3X& m) {
 std::string planToJson(const Model& model, const Plan& plan, const PlanInfo& info) {
   const int N = plan.knots();
   json j;
-  j["format"] = "glissade-plan-1";
+  j["format"] = "glissade-plan-2";
   j["scenario"] = info.scenario;
   json robot;
   robot["name"] = model.name();
@@ -36,9 +38,10 @@ std::string planToJson(const Model& model, const Plan& plan, const PlanInfo& inf
   robot["mass"] = model.totalMass();
   robot["joints"] = model.jointNames();
   robot["effort_limits"] = vec(model.effortLimit());
-  json feet = json::array();
-  for (const FootSpec& f : model.feet()) feet.push_back({{"name", f.name}, {"radius", f.radius}, {"body", f.body}});
-  robot["feet"] = feet;
+  json contacts = json::array();
+  for (const ContactPoint& c : model.contacts())
+    contacts.push_back({{"name", c.name}, {"radius", c.radius}, {"body", c.body}});
+  robot["contacts"] = contacts;
   json bodies = json::array();
   for (const BodySpec& b : model.bodies()) bodies.push_back({{"name", b.name}, {"parent", b.parent}});
   robot["bodies"] = bodies;
@@ -50,10 +53,13 @@ std::string planToJson(const Model& model, const Plan& plan, const PlanInfo& inf
                         {"c2", c.c2},
                         {"c3", c.c3},
                         {"drift_compensation", c.driftCompensation},
-                        {"ground_height", c.groundHeight},
                         {"friction", toString(c.friction)}};
+  json planes = json::array();
+  for (const GroundPlane& p : c.ground->geometry().planes)
+    planes.push_back({{"point", {p.point.x(), p.point.y(), p.point.z()}}, {"normal", {p.normal.x(), p.normal.y(), p.normal.z()}}});
+  j["ground"] = {{"type", c.ground->type()}, {"planes", planes}};
   j["knots"] = N;
-  json time = json::array(), q = json::array(), v = json::array(), bodyPos = json::array(), footPos = json::array(),
+  json time = json::array(), q = json::array(), v = json::array(), bodyPos = json::array(), contactPos = json::array(),
        comPos = json::array();
   Data data = model.createData();
   for (int n = 0; n <= N; ++n) {
@@ -68,21 +74,22 @@ std::string planToJson(const Model& model, const Plan& plan, const PlanInfo& inf
     for (int b = 0; b < model.nbodies(); ++b) com += model.body(b).inertia.mass * data.oMi[b].apply(model.body(b).inertia.com);
     com /= model.totalMass();
     comPos.push_back({com.x(), com.y(), com.z()});
-    footPos.push_back(columns(plan.footPositions[n]));
+    contactPos.push_back(columns(plan.contactPositions[n]));
   }
   j["time"] = time;
   j["q"] = q;
   j["v"] = v;
   j["body_positions"] = bodyPos;
-  j["foot_positions"] = footPos;
+  j["contact_positions"] = contactPos;
   j["com_positions"] = comPos;
   json u = json::array(), control = json::array(), forces = json::array(), velocities = json::array(),
-       gaps = json::array(), modes = json::array();
+       normals = json::array(), gaps = json::array(), modes = json::array();
   for (int n = 0; n < N; ++n) {
     u.push_back(vec(plan.u[n]));
     control.push_back(vec(plan.control[n]));
-    forces.push_back(columns(plan.footForces[n]));
-    velocities.push_back(columns(plan.footVelocities[n]));
+    forces.push_back(columns(plan.contactForces[n]));
+    velocities.push_back(columns(plan.contactVelocities[n]));
+    normals.push_back(columns(plan.contactNormals[n]));
     gaps.push_back(vec(plan.gaps[n]));
     json m = json::array();
     for (ContactMode mode : plan.modes[n]) m.push_back(toString(mode));
@@ -90,8 +97,9 @@ std::string planToJson(const Model& model, const Plan& plan, const PlanInfo& inf
   }
   j["u"] = u;
   j["control"] = control;
-  j["foot_forces"] = forces;
-  j["foot_velocities"] = velocities;
+  j["contact_forces"] = forces;
+  j["contact_velocities"] = velocities;
+  j["contact_normals"] = normals;
   j["gaps"] = gaps;
   j["contact"] = modes;
   return j.dump();
@@ -137,6 +145,21 @@ std::vector<Matrix3X> points(const json& j, const std::string& file, const char*
   return out;
 }
 
+// The flat ground of height `height` (a JSON number).
+std::shared_ptr<const Ground> groundOf(const std::string& file, const json& height) {
+  if (!height.is_number() || !std::isfinite(height.get<double>())) throw InputError(file, "ground", "a finite ground height");
+  return std::make_shared<const FlatGround>(height.get<double>());
+}
+
+// The ground of a plan from its type and geometry (the types this version can rebuild).
+std::shared_ptr<const Ground> groundFromJson(const std::string& file, const json& g) {
+  const std::string type = g.at("type").get<std::string>();
+  if (type != "flat") throw InputError(file, "ground.type", "a ground this version can rebuild: flat (got '" + type + "')");
+  const json& planes = g.at("planes");
+  if (!planes.is_array() || planes.size() != 1) throw InputError(file, "ground.planes", "one plane for flat ground");
+  return groundOf(file, planes.at(0).at("point").at(2));
+}
+
 }  // namespace
 
 LoadedPlan readPlanJson(const std::string& path) {
@@ -148,8 +171,10 @@ LoadedPlan readPlanJson(const std::string& path) {
   } catch (const json::parse_error& e) {
     throw InputError(path, "", std::string("valid JSON (") + e.what() + ")");
   }
-  if (!j.is_object() || j.value("format", "") != "glissade-plan-1")
-    throw InputError(path, "format", "a glissade plan (format glissade-plan-1)");
+  const std::string format = j.is_object() ? j.value("format", "") : "";
+  if (format != "glissade-plan-2" && format != "glissade-plan-1")
+    throw InputError(path, "format", "a glissade plan (format glissade-plan-2, or glissade-plan-1 of earlier versions)");
+  const bool first = format == "glissade-plan-1";  // feet instead of contacts, flat ground only
   LoadedPlan out;
   try {
     out.info.scenario = j.at("scenario").get<std::string>();
@@ -163,11 +188,12 @@ LoadedPlan readPlanJson(const std::string& path) {
       p.contact.c2 = c.at("c2").get<double>();
       p.contact.c3 = c.at("c3").get<double>();
       p.contact.driftCompensation = c.at("drift_compensation").get<bool>();
-      p.contact.groundHeight = c.at("ground_height").get<double>();
+      if (first) p.contact.ground = groundOf(path, c.at("ground_height"));
       const std::optional<FrictionModel> friction = frictionModelFromString(c.at("friction").get<std::string>());
       if (!friction) throw InputError(path, "contact_model.friction", "relaxed or coulomb");
       p.contact.friction = *friction;
     }
+    if (!first) p.contact.ground = groundFromJson(path, j.at("ground"));
     if (const char* bad = invalidContactOption(p.contact))
       throw InputError(path, "contact_model", std::string("valid contact options (") + bad + ")");
     const std::size_t N = j.at("knots").get<std::size_t>();
@@ -176,9 +202,15 @@ LoadedPlan readPlanJson(const std::string& path) {
     p.v = vectors(j, path, "v", N + 1);
     p.u = vectors(j, path, "u", N);
     p.control = vectors(j, path, "control", N);
-    p.footPositions = points(j, path, "foot_positions", N + 1);
-    p.footForces = points(j, path, "foot_forces", N);
-    p.footVelocities = points(j, path, "foot_velocities", N);
+    p.contactPositions = points(j, path, first ? "foot_positions" : "contact_positions", N + 1);
+    p.contactForces = points(j, path, first ? "foot_forces" : "contact_forces", N);
+    p.contactVelocities = points(j, path, first ? "foot_velocities" : "contact_velocities", N);
+    if (first) {
+      Matrix3X up = Matrix3X::Zero(3, p.contactForces[0].cols());
+      up.row(2).setOnes();
+      p.contactNormals.assign(N, up);
+    } else
+      p.contactNormals = points(j, path, "contact_normals", N);
     p.gaps = vectors(j, path, "gaps", N);
     for (std::size_t n = 0; n < N; ++n) {
       std::vector<ContactMode> modes;

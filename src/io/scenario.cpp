@@ -15,30 +15,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// Glob match with '*' standing for any (possibly empty) substring.
-bool matches(const std::string& pattern, const std::string& name) {
-  std::size_t p = 0, n = 0, star = std::string::npos, mark = 0;
-  while (n < name.size()) {
-    if (p < pattern.size() && pattern[p] == name[n]) {
-      ++p;
-      ++n;
-    } else if (p < pattern.size() && pattern[p] == '*') {
-      star = p++;
-      mark = n;
-    } else if (star != std::string::npos) {
-      p = star + 1;
-      n = ++mark;
-    } else {
-      return false;
-    }
-  }
-  while (p < pattern.size() && pattern[p] == '*') ++p;
-  return p == pattern.size();
-}
-
 class ScenarioParser {
  public:
-  ScenarioParser(const std::string& file, const YAML::Node& root) : y_(file), root_(root) {}
+  ScenarioParser(const std::string& file, const YAML::Node& root, const CostTermRegistry& registry)
+      : y_(file), root_(root), registry_(registry) {}
 
   Scenario parse() {
     y_.checkKeys(root_, "", {"name", "robot", "horizon", "dt", "mu", "contact", "input_saturation", "initial_state",
@@ -72,7 +52,8 @@ class ScenarioParser {
       else
         y_.fail("initial_guess", "zero or gravity_compensation (got '" + g + "')");
     }
-    s.costs = costs(y_.required(root_, "", "costs"));
+    const CostParseContext context{y_, *model_, x0_};
+    s.costs = parseCosts(context, y_.required(root_, "", "costs"), "costs", registry_);
     if (root_["solver"]) parseSolver(root_["solver"], s.solver);
     if (root_["mpc"]) s.mpc = mpc(root_["mpc"], s.stepper.dt);
     return s;
@@ -94,7 +75,7 @@ class ScenarioParser {
     if (n["c2"]) c.c2 = y_.nonNegative(n["c2"], "contact.c2");
     if (n["c3"]) c.c3 = y_.positive(n["c3"], "contact.c3");
     if (n["drift_compensation"]) c.driftCompensation = y_.boolean(n["drift_compensation"], "contact.drift_compensation");
-    if (n["ground_height"]) c.groundHeight = y_.number(n["ground_height"], "contact.ground_height");
+    if (n["ground_height"]) c.ground = std::make_shared<const FlatGround>(y_.number(n["ground_height"], "contact.ground_height"));
     if (n["friction"]) {
       const std::string f = y_.string(n["friction"], "contact.friction");
       const std::optional<FrictionModel> model = frictionModelFromString(f);
@@ -106,46 +87,6 @@ class ScenarioParser {
       if (q["tolerance"]) c.qp.tolerance = y_.inRange(q["tolerance"], "contact.solver.tolerance", 1e-16, 1e-3);
       if (q["max_iterations"]) c.qp.maxIterations = y_.integer(q["max_iterations"], "contact.solver.max_iterations", 1, 1000);
     }
-  }
-
-  /// A per-joint value: a number for all, or a mapping of joint names / patterns.
-  Eigen::VectorXd perJoint(const YAML::Node& n, const std::string& key) const {
-    Eigen::VectorXd w = Eigen::VectorXd::Zero(nu());
-    if (n.IsScalar()) {
-      w.setConstant(y_.nonNegative(n, key));
-      return w;
-    }
-    for (const auto& [pattern, value] : y_.entries(n, key)) {
-      const double x = y_.nonNegative(value, joinKey(key, pattern));
-      bool any = false;
-      for (int j = 0; j < nu(); ++j)
-        if (matches(pattern, model_->jointNames()[j])) {
-          w[j] = x;
-          any = true;
-        }
-      if (!any) y_.fail(joinKey(key, pattern), "a joint name or pattern matching a joint of '" + model_->name() + "'");
-    }
-    return w;
-  }
-
-  Eigen::VectorXd weights(const YAML::Node& n, const std::string& key) const {
-    Eigen::VectorXd w = Eigen::VectorXd::Zero(2 * nv());
-    if (!n) return w;
-    y_.checkKeys(n, key, {"base_position", "base_orientation", "base_linear_velocity", "base_angular_velocity",
-                          "joint_position", "joint_velocity"});
-    auto three = [&](const char* name, int offset) {
-      if (!n[name]) return;
-      const Eigen::VectorXd v = y_.numbers(n[name], joinKey(key, name), 3);
-      if ((v.array() < 0.0).any()) y_.fail(joinKey(key, name), "weights >= 0");
-      w.segment<3>(offset) = v;
-    };
-    three("base_position", 0);
-    three("base_orientation", 3);
-    three("base_linear_velocity", nv());
-    three("base_angular_velocity", nv() + 3);
-    if (n["joint_position"]) w.segment(6, nu()) = perJoint(n["joint_position"], joinKey(key, "joint_position"));
-    if (n["joint_velocity"]) w.tail(nu()) = perJoint(n["joint_velocity"], joinKey(key, "joint_velocity"));
-    return w;
   }
 
   static Eigen::Quaterniond yawRotation(double degrees) {
@@ -176,107 +117,6 @@ class ScenarioParser {
         x[nq + 6 + joint(name, joinKey(joinKey(key, "joint_velocities"), name))] =
             y_.number(value, joinKey(joinKey(key, "joint_velocities"), name));
     return x;
-  }
-
-  /// The initial pose at rest (x_nom).
-  Eigen::VectorXd restingState() const {
-    Eigen::VectorXd x = x0_;
-    x.tail(nv()).setZero();
-    return x;
-  }
-
-  std::vector<TimeWindow> windows(const YAML::Node& n, const std::string& key) const {
-    std::vector<TimeWindow> out;
-    if (!n) return out;
-    if (!n.IsSequence() || n.size() == 0) y_.fail(key, "a non-empty list of [start, end] windows in seconds" + YamlReader::found(n));
-    for (std::size_t i = 0; i < n.size(); ++i) {
-      const Eigen::VectorXd w = y_.numbers(n[i], indexKey(key, i), 2);
-      if (!(w[0] < w[1])) y_.fail(indexKey(key, i), "a window [start, end] with start < end");
-      out.push_back({w[0], w[1]});
-    }
-    return out;
-  }
-
-  /// Applies the optional base_displacement [m, world] and base_yaw [deg] of a term to its reference.
-  void basePose(const YAML::Node& n, const std::string& key, Eigen::VectorXd& reference) const {
-    if (n["base_displacement"])
-      reference.head<3>() += y_.numbers(n["base_displacement"], joinKey(key, "base_displacement"), 3);
-    if (n["base_yaw"]) {
-      const Eigen::Quaterniond q = yawRotation(y_.number(n["base_yaw"], joinKey(key, "base_yaw"))) *
-                                   Eigen::Quaterniond(reference[6], reference[3], reference[4], reference[5]);
-      reference.segment<4>(3) << q.x(), q.y(), q.z(), q.w();
-    }
-  }
-
-  CostModel costs(const YAML::Node& n) const {
-    const std::string key = "costs";
-    y_.checkKeys(n, key, {"regularization", "input", "goal", "references", "foot_heights", "joint_limits", "torque_limits"});
-    CostModel c;
-    c.regularization = {"regularization", restingState(), weights(n["regularization"], "costs.regularization"), {}};
-    c.inputWeights = n["input"] ? perJoint(n["input"], "costs.input") : Eigen::VectorXd::Zero(nu());
-
-    c.goal = {"goal", restingState(), Eigen::VectorXd::Zero(2 * nv()), {}};
-    if (const YAML::Node g = n["goal"]) {
-      y_.checkKeys(g, "costs.goal", {"base_displacement", "base_yaw", "weights"});
-      basePose(g, "costs.goal", c.goal.reference);
-      c.goal.weights = weights(g["weights"], "costs.goal.weights");
-    }
-
-    if (const YAML::Node refs = n["references"]) {
-      if (!refs.IsSequence()) y_.fail("costs.references", "a list of reference terms" + YamlReader::found(refs));
-      for (std::size_t i = 0; i < refs.size(); ++i) {
-        const std::string k = indexKey("costs.references", i);
-        const YAML::Node r = refs[i];
-        y_.checkKeys(r, k, {"name", "windows", "joints", "weight", "joint_velocity_weight", "base_displacement",
-                            "base_yaw", "weights"});
-        StateTerm t{r["name"] ? y_.string(r["name"], joinKey(k, "name")) : "reference " + std::to_string(i),
-                    restingState(), Eigen::VectorXd::Zero(2 * nv()), windows(y_.required(r, k, "windows"), joinKey(k, "windows"))};
-        basePose(r, k, t.reference);
-        if (r["weights"]) t.weights = weights(r["weights"], joinKey(k, "weights"));
-        if (const YAML::Node joints = r["joints"]) {
-          const double w = y_.nonNegative(y_.required(r, k, "weight"), joinKey(k, "weight"));
-          const double wv = r["joint_velocity_weight"] ? y_.nonNegative(r["joint_velocity_weight"], joinKey(k, "joint_velocity_weight")) : 0.0;
-          for (const auto& [name, value] : y_.entries(joints, joinKey(k, "joints"))) {
-            const int j = joint(name, joinKey(joinKey(k, "joints"), name));
-            t.reference[7 + j] = y_.number(value, joinKey(joinKey(k, "joints"), name));
-            t.weights[6 + j] = w;
-            t.weights[nv() + 6 + j] = wv;
-          }
-        } else if (r["weight"] || r["joint_velocity_weight"]) {
-          y_.fail(joinKey(k, "weight"), "a 'joints' mapping for the weight to apply to");
-        }
-        if (!(t.weights.array() > 0.0).any()) y_.fail(k, "some weight: 'joints' with 'weight', or 'weights'");
-        c.references.push_back(std::move(t));
-      }
-    }
-    if (const YAML::Node feet = n["foot_heights"]) {
-      if (!feet.IsSequence()) y_.fail("costs.foot_heights", "a list of foot height terms" + YamlReader::found(feet));
-      for (std::size_t i = 0; i < feet.size(); ++i) {
-        const std::string k = indexKey("costs.foot_heights", i);
-        const YAML::Node f = feet[i];
-        y_.checkKeys(f, k, {"name", "foot", "height", "weight", "windows"});
-        const std::string footName = y_.string(y_.required(f, k, "foot"), joinKey(k, "foot"));
-        int foot = -1;
-        for (int q = 0; q < model_->nfeet(); ++q)
-          if (model_->feet()[q].name == footName) foot = q;
-        if (foot < 0) y_.fail(joinKey(k, "foot"), "a foot of robot '" + model_->name() + "' (no foot '" + footName + "')");
-        c.footHeights.push_back({f["name"] ? y_.string(f["name"], joinKey(k, "name")) : footName + " height", foot,
-                                 y_.number(y_.required(f, k, "height"), joinKey(k, "height")),
-                                 y_.nonNegative(y_.required(f, k, "weight"), joinKey(k, "weight")),
-                                 windows(f["windows"], joinKey(k, "windows"))});
-      }
-    }
-    if (const YAML::Node j = n["joint_limits"]) {
-      y_.checkKeys(j, "costs.joint_limits", {"weight", "margin"});
-      c.jointLimits.weight = y_.nonNegative(y_.required(j, "costs.joint_limits", "weight"), "costs.joint_limits.weight");
-      if (j["margin"]) c.jointLimits.margin = y_.nonNegative(j["margin"], "costs.joint_limits.margin");
-    }
-    if (const YAML::Node t = n["torque_limits"]) {
-      y_.checkKeys(t, "costs.torque_limits", {"weight", "fraction"});
-      c.torques.weight = y_.nonNegative(y_.required(t, "costs.torque_limits", "weight"), "costs.torque_limits.weight");
-      if (t["fraction"]) c.torques.fraction = y_.inRange(t["fraction"], "costs.torque_limits.fraction", 1e-3, 1.0);
-    }
-    return c;
   }
 
   void parseSolver(const YAML::Node& n, SolverOptions& o) const {
@@ -325,6 +165,7 @@ class ScenarioParser {
 
   YamlReader y_;
   const YAML::Node& root_;
+  const CostTermRegistry& registry_;
   const Model* model_ = nullptr;
   Eigen::VectorXd x0_;
 };
@@ -374,10 +215,15 @@ void applyOverride(const YamlReader& y, YAML::Node root, const ScenarioOverride&
 }  // namespace
 
 Scenario loadScenario(const std::string& path, const std::vector<ScenarioOverride>& overrides) {
+  return loadScenario(path, overrides, CostTermRegistry::builtin());
+}
+
+Scenario loadScenario(const std::string& path, const std::vector<ScenarioOverride>& overrides,
+                      const CostTermRegistry& registry) {
   YAML::Node root = loadYamlFile(path, "scenario file");
   const YamlReader reader(path);
   for (const ScenarioOverride& o : overrides) applyOverride(reader, root, o);
-  return ScenarioParser(path, root).parse();
+  return ScenarioParser(path, root, registry).parse();
 }
 
 }  // namespace glissade

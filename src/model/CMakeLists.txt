@@ -1,3 +1,3 @@
-add_library(glissade_model STATIC model.cpp so3.cpp state.cpp robot_loader.cpp)
+add_library(glissade_model STATIC model.cpp so3.cpp state.cpp robot_loader.cpp joint_values.cpp)
 target_link_libraries(glissade_model PUBLIC glissade_headers glissade_io_base)
-target_link_libraries(glissade_model PRIVATE urdfdom::urdfdom_model yaml-cpp)
+target_link_libraries(glissade_model PRIVATE urdfdom::urdfdom_model)

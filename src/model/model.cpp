@@ -110,10 +110,14 @@ Model Model::build(ModelSpec spec) {
     if (!(m.positionLower_[j] <= m.positionUpper_[j])) fail("joint '" + jn + "': lower limit exceeds upper limit");
   }
 
-  m.feet_ = spec.feet;
-  for (FootSpec& f : m.feet_) {
-    if (f.body < 0 || f.body >= nb) fail("foot '" + f.name + "': body index out of range");
-    if (!(f.radius >= 0.0)) fail("foot '" + f.name + "': radius must be non-negative");
+  m.contacts_ = spec.contacts;
+  for (std::size_t c = 0; c < m.contacts_.size(); ++c) {
+    ContactPoint& f = m.contacts_[c];
+    if (f.body < 0 || f.body >= nb) fail("contact point '" + f.name + "': body index out of range");
+    if (!(f.radius >= 0.0)) fail("contact point '" + f.name + "': radius must be non-negative");
+    if (!f.offset.allFinite()) fail("contact point '" + f.name + "': offset must be finite");
+    for (std::size_t o = 0; o < c; ++o)
+      if (m.contacts_[o].name == f.name) fail("contact point '" + f.name + "': name used twice");
     f.body = newIndex[f.body];
   }
 
@@ -141,6 +145,12 @@ int Model::jointIndex(const std::string& name) const {
   return -1;
 }
 
+int Model::contactIndex(const std::string& name) const {
+  for (int c = 0; c < ncontacts(); ++c)
+    if (contacts_[c].name == name) return c;
+  return -1;
+}
+
 int Model::bodyIndex(const std::string& name) const {
   for (int i = 0; i < nbodies(); ++i)
     if (bodies_[i].name == name) return i;
@@ -148,7 +158,7 @@ int Model::bodyIndex(const std::string& name) const {
 }
 
 Data Model::createData() const {
-  const int nb = nbodies(), nf = nfeet(), n = nv_;
+  const int nb = nbodies(), nf = ncontacts(), n = nv_;
   Data d;
   d.ancestorStart.assign(1, 0);
   for (int k = 0; k < 6; ++k) {
@@ -163,8 +173,8 @@ Data Model::createData() const {
   d.oMi.assign(nb, SE3::Identity());
   d.J = Matrix6X::Zero(6, n);
   d.oI.assign(nb, Mat6::Zero());
-  d.footPosition = Matrix3X::Zero(3, nf);
-  d.footJacobian = Eigen::MatrixXd::Zero(3 * nf, n);
+  d.contactPosition = Matrix3X::Zero(3, nf);
+  d.contactJacobian = Eigen::MatrixXd::Zero(3 * nf, n);
   d.M = Eigen::MatrixXd::Zero(n, n);
   d.tau = Eigen::VectorXd::Zero(n);
   d.L = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(d.ancestors.size()));
@@ -181,8 +191,8 @@ Data Model::createData() const {
   d.dCcJ = Matrix3X::Zero(3, n);
   d.dtau_dq = Eigen::MatrixXd::Zero(n, n);
   d.dtau_dv = Eigen::MatrixXd::Zero(n, n);
-  d.dFootVelocity_dq = Eigen::MatrixXd::Zero(3 * nf, n);
-  d.dFootForce_dq = Eigen::MatrixXd::Zero(n, n);
+  d.dContactVelocity_dq = Eigen::MatrixXd::Zero(3 * nf, n);
+  d.dContactForce_dq = Eigen::MatrixXd::Zero(n, n);
   d.scratch = Eigen::VectorXd::Zero(n);
   return d;
 }

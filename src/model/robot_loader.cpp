@@ -298,17 +298,19 @@ int treeJoint(const YamlReader& yaml, const Urdf& u, const std::vector<std::stri
   yaml.fail(key, "a moving joint of the URDF '" + u.file + "' (unknown joint '" + name + "')");
 }
 
-std::vector<FootSpec> feet(const YamlReader& yaml, const Urdf& u, const Tree& tree, const YAML::Node& node) {
-  if (!node.IsSequence() || node.size() == 0) yaml.fail("feet", "a non-empty list of feet" + YamlReader::found(node));
-  std::vector<FootSpec> out;
+/// Appends the contact points listed under `section` ("feet" or "contacts") to `out`.
+void contactPoints(const YamlReader& yaml, const Urdf& u, const Tree& tree, const YAML::Node& node, const char* section,
+                   std::vector<ContactPoint>& out) {
+  if (!node.IsSequence() || node.size() == 0)
+    yaml.fail(section, "a non-empty list of contact points" + YamlReader::found(node));
   for (std::size_t i = 0; i < node.size(); ++i) {
-    const std::string key = indexKey("feet", i);
+    const std::string key = indexKey(section, i);
     const YAML::Node entry = node[i];
     yaml.checkKeys(entry, key, {"name", "link", "radius", "offset"});
-    FootSpec f;
+    ContactPoint f;
     f.name = yaml.string(yaml.required(entry, key, "name"), joinKey(key, "name"));
-    if (std::any_of(out.begin(), out.end(), [&](const FootSpec& o) { return o.name == f.name; }))
-      yaml.fail(joinKey(key, "name"), "a unique foot name ('" + f.name + "' is used twice)");
+    if (std::any_of(out.begin(), out.end(), [&](const ContactPoint& o) { return o.name == f.name; }))
+      yaml.fail(joinKey(key, "name"), "a unique contact point name ('" + f.name + "' is used twice)");
     const std::string link = yaml.string(yaml.required(entry, key, "link"), joinKey(key, "link"));
     const auto frame = tree.links.find(link);
     if (frame == tree.links.end())
@@ -321,7 +323,6 @@ std::vector<FootSpec> feet(const YamlReader& yaml, const Urdf& u, const Tree& tr
     f.offset = frame->second.inBody.apply(local);
     out.push_back(std::move(f));
   }
-  return out;
 }
 
 /// effort_limit / velocity_limit: one positive number, or a mapping joint -> positive number.
@@ -386,7 +387,7 @@ Model loadRobot(const std::string& yamlPath) {
   const YamlReader yaml(yamlPath);
   const YAML::Node root = loadYamlFile(yamlPath, "robot YAML file");
   yaml.checkKeys(root, "",
-                 {"name", "urdf", "base", "feet", "nominal", "effort_limit", "velocity_limit", "locked_joints"});
+                 {"name", "urdf", "base", "feet", "contacts", "nominal", "effort_limit", "velocity_limit", "locked_joints"});
   ModelSpec spec;
   spec.name = yaml.string(yaml.required(root, "", "name"), "name");
   const Urdf u = loadUrdf(yaml, yaml.string(yaml.required(root, "", "urdf"), "urdf"));
@@ -395,7 +396,9 @@ Model loadRobot(const std::string& yamlPath) {
 
   Tree tree = TreeBuilder(u, spec.locked).build(*base);
   const std::vector<std::string> joints = jointNames(tree);
-  spec.feet = feet(yaml, u, tree, yaml.required(root, "", "feet"));
+  if (!root["feet"] && !root["contacts"]) yaml.fail("feet", "a list of contact points (feet and/or contacts)");
+  if (root["feet"]) contactPoints(yaml, u, tree, root["feet"], "feet", spec.contacts);
+  if (root["contacts"]) contactPoints(yaml, u, tree, root["contacts"], "contacts", spec.contacts);
   spec.qNominal = nominal(yaml, u, tree, joints, spec.locked, yaml.required(root, "", "nominal"));
   spec.effortLimit = perJointLimit(yaml, u, joints, spec.locked, yaml.required(root, "", "effort_limit"), "effort_limit");
   spec.velocityLimit =

@@ -1,3 +1,3 @@
 add_library(glissade_mpc STATIC mpc.cpp mpc_simulation.cpp)
-target_link_libraries(glissade_mpc PUBLIC glissade_ocp glissade_solver glissade_sim glissade_io)
+target_link_libraries(glissade_mpc PUBLIC glissade_problem glissade_solver glissade_sim glissade_io)
 target_link_libraries(glissade_mpc PRIVATE glissade_io_base nlohmann_json::nlohmann_json)

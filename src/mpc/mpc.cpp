@@ -6,18 +6,9 @@
 #include <span>
 #include <stdexcept>
 
-#include "glissade/sim/tracking_controller.hpp"
-#include "glissade/stepper/input_saturation.hpp"
-
 namespace glissade {
 
 namespace {
-
-const LocomotionProblem& requireMpcProblem(const LocomotionProblem& problem) {
-  if (problem.stepper().options().contact.driftCompensation)
-    throw std::invalid_argument("MpcController: the problem must have drift compensation off");
-  return problem;
-}
 
 template <class T>
 void shiftForward(std::vector<T>& items, int knots) {
@@ -35,16 +26,8 @@ void shiftPolicy(MpcPolicy& policy, int knots) {
   shiftForward(policy.Ks, knots);
 }
 
-MpcController::MpcController(const LocomotionProblem& problem, const SolverOptions& solver)
-    : problem_(requireMpcProblem(problem)),
-      solver_(problem, solver),
-      segment_(problem.ndx()),
-      xRef_(problem.nx()),
-      dx_(problem.ndx()),
-      uHat_(problem.nu()),
-      next_(problem.nx()),
-      stepperData_(problem.stepper().createData()),
-      footForces_(Matrix3X::Zero(3, problem.model().nfeet())) {
+MpcController::MpcController(ShootingProblem& problem, const SolverOptions& solver)
+    : problem_(problem), solver_(problem, solver), segment_(problem.ndx()), xRef_(problem.nx()), dx_(problem.ndx()) {
   const int N = problem.horizon();
   policy_.xs.assign(N + 1, Eigen::VectorXd::Zero(problem.nx()));
   policy_.us.assign(N, Eigen::VectorXd::Zero(problem.nu()));
@@ -57,7 +40,10 @@ void MpcController::adopt() {
   std::copy(solver_.Ks().begin(), solver_.Ks().end(), policy_.Ks.begin());
 }
 
-SolverStatus MpcController::initialize(const Eigen::Ref<const Eigen::VectorXd>& x0, const WarmStart& guess) {
+SolverStatus MpcController::initialize(const Eigen::Ref<const Eigen::VectorXd>& x0, const WarmStart& guess, double t0) {
+  startTime_ = t0;
+  knots_ = 0;
+  problem_.setStartTime(t0);
   const SolverStatus status = solver_.solve(x0, guess);
   if (!failed(status)) adopt();
   return status;
@@ -66,6 +52,8 @@ SolverStatus MpcController::initialize(const Eigen::Ref<const Eigen::VectorXd>& 
 const MpcUpdate& MpcController::update(const Eigen::Ref<const Eigen::VectorXd>& x, int elapsedKnots) {
   const auto start = std::chrono::steady_clock::now();
   shiftPolicy(policy_, elapsedKnots);
+  knots_ += elapsedKnots;
+  problem_.setStartTime(startTime_ + static_cast<double>(knots_) * problem_.timeStep());
   last_.status = solver_.iterate(x, WarmStart{policy_.us, policy_.xs, policy_.Ks});
   last_.adopted = !failed(last_.status);
   if (last_.adopted) adopt();
@@ -77,33 +65,18 @@ const MpcUpdate& MpcController::update(const Eigen::Ref<const Eigen::VectorXd>& 
   return last_;
 }
 
-bool MpcController::torque(double sinceUpdate, const Eigen::Ref<const Eigen::VectorXd>& x,
-                           Eigen::Ref<Eigen::VectorXd> control, Eigen::Ref<Eigen::VectorXd> tau) {
+void MpcController::control(double sinceUpdate, const Eigen::Ref<const Eigen::VectorXd>& x,
+                            Eigen::Ref<Eigen::VectorXd> u) {
   const int N = problem_.horizon();
-  const double knots = std::max(sinceUpdate, 0.0) / problem_.dt();
+  const double knots = std::max(sinceUpdate, 0.0) / problem_.timeStep();
   const int n = std::min(static_cast<int>(std::floor(knots)), N - 1);
   const double a = std::min(knots - n, 1.0);
   problem_.difference(policy_.xs[n], policy_.xs[n + 1], segment_);
   segment_ *= a;
   problem_.integrate(policy_.xs[n], segment_, xRef_);
   problem_.difference(xRef_, x, dx_);
-  control = policy_.us[n];
-  control.noalias() += policy_.Ks[n] * dx_;
-  if (problem_.stepper().options().saturateInputs)
-    saturateInput(control, problem_.model().effortLimit(), uHat_);
-  else
-    uHat_ = control;
-  return clipTorque(problem_.model(), uHat_, tau);
-}
-
-const Matrix3X& MpcController::plannedFootForces() {
-  const Stepper& stepper = problem_.stepper();
-  if (usable(stepper.step(stepperData_, policy_.xs[0], policy_.us[0], next_))) {
-    for (int i = 0; i < footForces_.cols(); ++i) footForces_.col(i) = stepperData_.contacts[i].impulse / problem_.dt();
-  } else {
-    footForces_.setZero();  // never a NaN in the outputs
-  }
-  return footForces_;
+  u = policy_.us[n];
+  u.noalias() += policy_.Ks[n] * dx_;
 }
 
 }  // namespace glissade

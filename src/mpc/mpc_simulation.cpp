@@ -16,6 +16,8 @@
 #include "glissade/io/plan_io.hpp"
 #include "glissade/sim/mujoco_model.hpp"
 #include "glissade/sim/stepper_plant.hpp"
+#include "glissade/sim/tracking_controller.hpp"
+#include "glissade/stepper/input_saturation.hpp"
 
 namespace glissade {
 
@@ -55,27 +57,54 @@ ComputeReport computeReport(const std::vector<MpcUpdateRecord>& updates, double 
   return c;
 }
 
-std::vector<FootContactReport> footContacts(const Model& model, const MpcReport& r, double openFraction) {
+std::vector<ContactLoadReport> contactLoads(const Model& model, const MpcReport& r, double openFraction) {
   const double open = openFraction * model.totalMass() * model.gravity().norm();
-  std::vector<FootContactReport> feet;
+  std::vector<ContactLoadReport> contacts;
   const int S = r.executed.knots();
-  for (int f = 0; f < model.nfeet(); ++f) {
-    FootContactReport c;
-    c.foot = model.feet()[f].name;
+  for (int f = 0; f < model.ncontacts(); ++f) {
+    ContactLoadReport c;
+    c.contact = model.contact(f).name;
     c.minNormalForce = std::numeric_limits<double>::infinity();
     std::vector<bool> executed(S), planned(r.updates.size());
     for (int s = 0; s < S; ++s) {
-      const double fn = r.executed.footForces[s](2, f);
+      const double fn = r.executed.contactForces[s].col(f).dot(r.executed.contactNormals[s].col(f));
       executed[s] = fn < open;
       c.minNormalForce = std::min(c.minNormalForce, fn);
     }
-    for (std::size_t k = 0; k < r.updates.size(); ++k) planned[k] = r.updates[k].plannedFootForces(2, f) < open;
+    for (std::size_t k = 0; k < r.updates.size(); ++k)
+      planned[k] = r.updates[k].plannedContactForces.col(f).dot(r.updates[k].plannedContactNormals.col(f)) < open;
     if (S == 0) c.minNormalForce = 0.0;
     c.longestUnloaded = longestRun(executed);
     c.plannedLongestUnloaded = longestRun(planned);
-    feet.push_back(c);
+    contacts.push_back(c);
   }
-  return feet;
+  return contacts;
+}
+
+// The torque the plant applies for the policy's control u: saturation (7) when the problem
+// saturates, then the tracking controller's clipping; true when clipping changed a torque.
+bool appliedTorque(const Stepper& stepper, const Eigen::VectorXd& u, Eigen::VectorXd& uHat, Eigen::VectorXd& tau) {
+  if (stepper.options().saturateInputs)
+    saturateInput(u, stepper.model().effortLimit(), uHat);
+  else
+    uHat = u;
+  return clipTorque(stepper.model(), uHat, tau);
+}
+
+// The policy's first step (xs[0], us[0]) re-simulated: contact forces [N] and normals, world
+// (zero when the step fails: never a NaN in the outputs).
+void plannedContacts(const Stepper& stepper, StepperData& data, const MpcPolicy& policy, Eigen::VectorXd& next,
+                     Matrix3X& forces, Matrix3X& normals) {
+  if (usable(stepper.step(data, policy.xs[0], policy.us[0], next))) {
+    for (int i = 0; i < forces.cols(); ++i) {
+      forces.col(i) = data.contacts[i].impulse / stepper.options().dt;
+      normals.col(i) = data.contacts[i].normal;
+    }
+  } else {
+    forces.setZero();
+    normals.setZero();
+    normals.row(2).setOnes();
+  }
 }
 
 }  // namespace
@@ -123,10 +152,6 @@ RecoveryReport recoveryMetrics(const std::vector<Vec3>& p, double period, const 
 
 MpcReport runMpc(const Scenario& scenario, const MpcRunOptions& options) {
   const Model& model = *scenario.model;
-  if (!scenario.costs.references.empty())
-    throw InputError(scenario.file, "costs.references", "no time-activated terms in an MPC scenario (the horizon recedes)");
-  if (!scenario.costs.footHeights.empty())
-    throw InputError(scenario.file, "costs.foot_heights", "no time-activated terms in an MPC scenario (the horizon recedes)");
   const MpcSettings& settings = scenario.mpc;
   const double duration = options.duration < 0.0 ? settings.duration : options.duration;
   require(std::isfinite(duration) && duration > 0.0, "duration must be > 0 s");
@@ -138,11 +163,12 @@ MpcReport runMpc(const Scenario& scenario, const MpcRunOptions& options) {
   const int ticks = wholeMultiple(period, tick, "the update period must be a multiple of the plant period");
   const int shift = wholeMultiple(period, dt, "the update period must be a multiple of dt");
   const int updates = std::max(1, static_cast<int>(std::lround(duration / period)));
-  const int nq = model.nq(), nv = model.nv(), nu = model.nu(), nf = model.nfeet();
+  const int nq = model.nq(), nv = model.nv(), nu = model.nu(), nf = model.ncontacts();
 
   Scenario planning = scenario;
   planning.stepper.contact.driftCompensation = false;  // paper II-E
-  const LocomotionProblem problem = scenarioProblem(planning);
+  StageProblem problem = scenarioProblem(planning);
+  const Stepper& stepper = problem.stepper();
   OptimizeOptions solverOverrides;
   solverOverrides.threads = options.threads;
   MpcController controller(problem, scenarioSolverOptions(planning, solverOverrides));
@@ -165,20 +191,17 @@ MpcReport runMpc(const Scenario& scenario, const MpcRunOptions& options) {
     if (failed(r.initialStatus))
       throw std::runtime_error(std::string("the first solve failed: ") + toString(r.initialStatus));
     const std::span<const Eigen::VectorXd> us = controller.solver().us();
-    r.initialPlan = rolloutPlan(problem.stepper(), scenario.x0, {us.begin(), us.end()});
+    r.initialPlan = rolloutPlan(stepper, scenario.x0, {us.begin(), us.end()});
   }
 
   std::unique_ptr<Plant> plant;
-  const double groundHeight = scenario.stepper.contact.groundHeight;
-  if (options.engine == TrackingEngine::Mujoco) {
-    MujocoPlantSettings mujoco = options.mujoco;
-    mujoco.groundHeight = groundHeight;
-    plant = std::make_unique<MujocoPlant>(model, scenario.stepper.contact.mu, tick, mujoco);
-  } else {
+  const Ground& ground = *scenario.stepper.contact.ground;
+  if (options.engine == TrackingEngine::Mujoco)
+    plant = std::make_unique<MujocoPlant>(model, scenario.stepper.contact, tick, options.mujoco);
+  else
     plant = std::make_unique<StepperPlant>(model, tick, scenario.stepper.contact);
-  }
   plant->reset(scenario.x0);
-  const double fallHeight = options.fall.minHeightFraction * (scenario.x0[2] - groundHeight);
+  const double fallHeight = options.fall.minHeightFraction * basePosture(model, scenario.x0, ground).height;
 
   // Everything the loop writes is sized here.
   Plan& ex = r.executed;
@@ -188,13 +211,15 @@ MpcReport runMpc(const Scenario& scenario, const MpcRunOptions& options) {
   ex.v.assign(updates + 1, Eigen::VectorXd::Zero(nv));
   ex.u.assign(updates, Eigen::VectorXd::Zero(nu));
   ex.control.assign(updates, Eigen::VectorXd::Zero(nu));
-  ex.footForces.assign(updates, Matrix3X::Zero(3, nf));
+  ex.contactForces.assign(updates, Matrix3X::Zero(3, nf));
   ex.status.assign(updates, StepStatus::Ok);
   MpcUpdateRecord blank;
-  blank.plannedFootForces = Matrix3X::Zero(3, nf);
+  blank.plannedContactForces = Matrix3X::Zero(3, nf);
+  blank.plannedContactNormals = Matrix3X::Zero(3, nf);
   r.updates.assign(updates, blank);
   std::vector<Vec3> basePositions(updates + 1, Vec3::Zero());
-  Eigen::VectorXd control(nu), tau(nu), x(nq + nv);
+  Eigen::VectorXd control(nu), uHat(nu), tau(nu), x(nq + nv), next(nq + nv);
+  StepperData stepperData = stepper.createData();
   long saturated = 0, total = 0;
   int done = 0;
 
@@ -208,7 +233,7 @@ MpcReport runMpc(const Scenario& scenario, const MpcRunOptions& options) {
     rec.index = k;
     rec.time = tk;
     rec.update = controller.update(x, k > 0 ? shift : 0);
-    rec.plannedFootForces = controller.plannedFootForces();
+    plannedContacts(stepper, stepperData, controller.policy(), next, rec.plannedContactForces, rec.plannedContactNormals);
     rec.baseForce = activeForce(settings.disturbances, tk);
     rec.deviation = (basePositions[k] - scenario.x0.head<3>()).norm();
     r.failedUpdates += !rec.update.adopted;
@@ -216,13 +241,14 @@ MpcReport runMpc(const Scenario& scenario, const MpcRunOptions& options) {
 
     for (int j = 0; j < ticks; ++j) {
       const Eigen::VectorXd& xm = plant->state();
-      const BasePosture posture = basePosture(model, xm, groundHeight);
+      const BasePosture posture = basePosture(model, xm, ground);
       if (!r.fell && (posture.height < fallHeight || posture.tilt > options.fall.maxTilt)) {
         r.fell = true;
         r.fallTime = tk + j * tick;
         r.fallReason = posture.height < fallHeight ? "base height" : "tilt";
       }
-      saturated += controller.torque(j * tick, xm, control, tau);
+      controller.control(j * tick, xm, control);
+      saturated += appliedTorque(stepper, control, uHat, tau);
       ++total;
       plant->setBaseForce(activeForce(settings.disturbances, tk + j * tick));
       if (!plant->advance(tau)) {
@@ -231,7 +257,7 @@ MpcReport runMpc(const Scenario& scenario, const MpcRunOptions& options) {
       }
       ex.u[k] += tau / ticks;
       ex.control[k] += control / ticks;
-      ex.footForces[k] += plant->footForces() / ticks;
+      ex.contactForces[k] += plant->contactForces() / ticks;
     }
     if (r.diverged) break;
     done = k + 1;
@@ -249,19 +275,19 @@ MpcReport runMpc(const Scenario& scenario, const MpcRunOptions& options) {
   ex.v.resize(states);
   ex.u.resize(done);
   ex.control.resize(done);
-  ex.footForces.resize(done);
+  ex.contactForces.resize(done);
   ex.status.resize(done);
   basePositions.resize(states);
   r.completed = done == updates;
   r.saturatedFraction = total > 0 ? static_cast<double>(saturated) / total : 0.0;
-  addFootKinematics(model, groundHeight, options.classification, ex);
+  addContactKinematics(model, options.classification, ex);
 
   std::optional<double> release;
   for (const BaseDisturbance& d : settings.disturbances)
     release = std::max(release.value_or(0.0), d.start + d.duration);
   r.recovery = recoveryMetrics(basePositions, period, scenario.x0.head<3>(), release, options.recoveryTolerance);
   r.compute = computeReport(r.updates, period);
-  r.feet = footContacts(model, r, options.classification.openForceFraction);
+  r.contacts = contactLoads(model, r, options.classification.openForceFraction);
   return r;
 }
 
@@ -321,12 +347,12 @@ std::string mpcSummaryToJson(const Scenario& scenario, const MpcReport& r) {
                   {"overruns", c.overruns},
                   {"realtime_share", c.realtimeShare},
                   {"kept_up", c.keptUp}};
-  json feet = json::object();
-  for (const FootContactReport& f : r.feet)
-    feet[f.foot] = {{"min_normal_force", f.minNormalForce},
-                    {"longest_unloaded_updates", f.longestUnloaded},
-                    {"planned_longest_unloaded_updates", f.plannedLongestUnloaded}};
-  j["feet"] = feet;
+  json contacts = json::object();
+  for (const ContactLoadReport& f : r.contacts)
+    contacts[f.contact] = {{"min_normal_force", f.minNormalForce},
+                           {"longest_unloaded_updates", f.longestUnloaded},
+                           {"planned_longest_unloaded_updates", f.plannedLongestUnloaded}};
+  j["contacts"] = contacts;
   j["saturated_fraction"] = r.saturatedFraction;
   return j.dump(2) + "\n";
 }
@@ -349,9 +375,9 @@ void writeMpcOutputs(const std::string& directory, const Scenario& scenario, con
     trials.push_back(u.update.lineSearchTrials);
     force.push_back(vec3(u.baseForce));
     deviation.push_back(u.deviation);
-    json feet = json::array();
-    for (int f = 0; f < u.plannedFootForces.cols(); ++f) feet.push_back(vec3(u.plannedFootForces.col(f)));
-    planned.push_back(feet);
+    json contacts = json::array();
+    for (int f = 0; f < u.plannedContactForces.cols(); ++f) contacts.push_back(vec3(u.plannedContactForces.col(f)));
+    planned.push_back(contacts);
   }
   j["mpc"] = {{"update_period", r.updatePeriod},
               {"plant_rate", r.plantRate},
@@ -365,7 +391,7 @@ void writeMpcOutputs(const std::string& directory, const Scenario& scenario, con
               {"line_search_trials", trials},
               {"base_force", force},
               {"deviation", deviation},
-              {"planned_foot_forces", planned}};
+              {"planned_contact_forces", planned}};
   writeOutputFile((dir / "mpc.json").string(), j.dump(1) + "\n");
   writeOutputFile((dir / "plan.json").string(), planToJson(model, r.initialPlan, {scenario.name, robot}));
   writeOutputFile((dir / "summary.json").string(), mpcSummaryToJson(scenario, r));

@@ -14,15 +14,17 @@
 #include "glissade/io/yaml_reader.hpp"
 #include "page_template.hpp"
 
-// The page data, embedded as JSON (format glissade-report-data-1; every number rounded to six
+// The page data, embedded as JSON (format glissade-report-data-2; every number rounded to six
 // significant digits):
-//   plan      {scenario, robot {name, mass, joints, bodies[{name, parent}], feet[{name, radius, body}],
-//              effort_limits}, dt, mu, knots, time, q, body_positions, foot_positions, com_positions,
-//              foot_forces, foot_velocities, contact, u}                      (from plan.json)
+//   plan      {scenario, robot {name, mass, joints, bodies[{name, parent}], contacts[{name, radius, body}],
+//              effort_limits}, dt, mu, knots, time, q, body_positions, contact_positions, com_positions,
+//              contact_forces, contact_normals, contact_velocities, contact, u,
+//              ground {type, planes[{point, normal}]}}                        (from plan.json)
 //   summary   null, or {status, converged, iterations, initial_cost, final_cost, wall_time,
 //              mean_iteration_rate, threads (those present), metrics, history {iteration[],
 //              normalized_cost[]}}                                             (from summary.json)
-//   executed  [{name, file, dt, knots, time, q, body_positions, foot_positions, foot_forces}]
+//   executed  [{name, file, dt, knots, time, q, body_positions, contact_positions, contact_forces,
+//              contact_normals}]
 //              from trajectory.json and mpc.json, when present
 
 namespace glissade {
@@ -65,6 +67,12 @@ class Reader {
   double positive(const json& object, const std::string& key) const {
     const json& v = member(object, key, "a positive number");
     if (!v.is_number() || !(v.get<double>() > 0.0)) fail(key, "a positive number");
+    return v.get<double>();
+  }
+
+  double nonNegative(const json& object, const std::string& key) const {
+    const json& v = member(object, key, "a number >= 0");
+    if (!v.is_number() || !(v.get<double>() >= 0.0)) fail(key, "a number >= 0");
     return v.get<double>();
   }
 
@@ -112,7 +120,7 @@ class Reader {
 };
 
 struct RobotSize {
-  std::size_t bodies = 0, feet = 0, joints = 0;
+  std::size_t bodies = 0, contacts = 0, joints = 0;
 };
 
 json pageRobot(const Reader& r, const json& plan, RobotSize& size) {
@@ -132,14 +140,14 @@ json pageRobot(const Reader& r, const json& plan, RobotSize& size) {
                                : r.integer(bodies[i], key + ".parent", 0, static_cast<long>(i) - 1);
     out["bodies"].push_back({{"name", r.string(bodies[i], key + ".name")}, {"parent", parent}});
   }
-  const json& feet = r.member(robot, "robot.feet", "an array of feet");
-  if (!feet.is_array() || feet.empty()) r.fail("robot.feet", "a non-empty array of feet");
-  size.feet = feet.size();
-  for (std::size_t i = 0; i < feet.size(); ++i) {
-    const std::string key = indexKey("robot.feet", i);
-    out["feet"].push_back({{"name", r.string(feet[i], key + ".name")},
-                           {"radius", r.positive(feet[i], key + ".radius")},
-                           {"body", r.integer(feet[i], key + ".body", 0, static_cast<long>(size.bodies) - 1)}});
+  const json& contacts = r.member(robot, "robot.contacts", "an array of contact points");
+  if (!contacts.is_array() || contacts.empty()) r.fail("robot.contacts", "a non-empty array of contact points");
+  size.contacts = contacts.size();
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    const std::string key = indexKey("robot.contacts", i);
+    out["contacts"].push_back({{"name", r.string(contacts[i], key + ".name")},
+                               {"radius", r.nonNegative(contacts[i], key + ".radius")},
+                               {"body", r.integer(contacts[i], key + ".body", 0, static_cast<long>(size.bodies) - 1)}});
   }
   out["effort_limits"] = r.array(robot, "robot.effort_limits", {size.joints},
                                  [](const json& x) { return x.is_number() && x.get<double>() > 0.0; }, "positive numbers");
@@ -155,15 +163,16 @@ json pageTrajectory(const Reader& r, const json& j, const RobotSize& size) {
   out["time"] = r.numbers(j, "time", {N + 1});
   out["q"] = r.numbers(j, "q", {N + 1, 7 + size.joints});
   out["body_positions"] = r.numbers(j, "body_positions", {N + 1, size.bodies, 3});
-  out["foot_positions"] = r.numbers(j, "foot_positions", {N + 1, size.feet, 3});
-  out["foot_forces"] = r.numbers(j, "foot_forces", {N, size.feet, 3});
+  out["contact_positions"] = r.numbers(j, "contact_positions", {N + 1, size.contacts, 3});
+  out["contact_forces"] = r.numbers(j, "contact_forces", {N, size.contacts, 3});
+  out["contact_normals"] = r.numbers(j, "contact_normals", {N, size.contacts, 3});
   return out;
 }
 
 json pagePlan(const std::string& file, const json& j, RobotSize& size) {
   const Reader r(file);
   if (!j.is_object()) r.fail("", "a glissade plan (a JSON object)");
-  if (j.value("format", "") != "glissade-plan-1") r.fail("format", "a glissade plan (format glissade-plan-1)");
+  if (j.value("format", "") != "glissade-plan-2") r.fail("format", "a glissade plan (format glissade-plan-2)");
   json robot = pageRobot(r, j, size);
   json out = pageTrajectory(r, j, size);
   const std::size_t N = out["knots"].get<std::size_t>();
@@ -171,17 +180,27 @@ json pagePlan(const std::string& file, const json& j, RobotSize& size) {
   out["robot"] = std::move(robot);
   out["mu"] = r.positive(j, "mu");
   out["com_positions"] = r.numbers(j, "com_positions", {N + 1, 3});
-  out["foot_velocities"] = r.numbers(j, "foot_velocities", {N, size.feet, 3});
-  out["contact"] = r.array(j, "contact", {N, size.feet},
+  out["contact_velocities"] = r.numbers(j, "contact_velocities", {N, size.contacts, 3});
+  out["contact"] = r.array(j, "contact", {N, size.contacts},
                            [](const json& x) { return x == "open" || x == "stick" || x == "slip"; }, "of \"open\", \"stick\" or \"slip\"");
   out["u"] = r.numbers(j, "u", {N, size.joints});
+  const json& ground = r.member(j, "ground", "the ground {type, planes}");
+  const json& planes = r.member(ground, "ground.planes", "an array of planes");
+  if (!planes.is_array()) r.fail("ground.planes", "an array of planes");
+  out["ground"]["type"] = r.string(ground, "ground.type");
+  out["ground"]["planes"] = json::array();
+  for (std::size_t i = 0; i < planes.size(); ++i) {
+    const std::string key = indexKey("ground.planes", i);
+    out["ground"]["planes"].push_back({{"point", r.numbers(planes[i], key + ".point", {3})},
+                                       {"normal", r.numbers(planes[i], key + ".normal", {3})}});
+  }
   return out;
 }
 
 json pageExecuted(const std::string& file, const json& j, const RobotSize& size, const std::string& name) {
   const Reader r(file);
   if (!j.is_object()) r.fail("", "a trajectory in the plan.json layout (a JSON object)");
-  if (j.value("format", "") != "glissade-plan-1") r.fail("format", "a trajectory in the plan.json layout (format glissade-plan-1)");
+  if (j.value("format", "") != "glissade-plan-2") r.fail("format", "a trajectory in the plan.json layout (format glissade-plan-2)");
   const json& robot = r.member(j, "robot", "the robot description");
   const auto sameCount = [&](const char* key, std::size_t count) {
     const std::string k = std::string("robot.") + key;
@@ -189,7 +208,7 @@ json pageExecuted(const std::string& file, const json& j, const RobotSize& size,
     if (!v.is_array() || v.size() != count) r.fail(k, "the plan's robot (" + std::to_string(count) + " " + key + ")");
   };
   sameCount("bodies", size.bodies);
-  sameCount("feet", size.feet);
+  sameCount("contacts", size.contacts);
   sameCount("joints", size.joints);
   json out = pageTrajectory(r, j, size);
   out["name"] = name;
@@ -243,7 +262,7 @@ std::string reportHtml(const std::string& directory) {
   const fs::path dir(directory);
   if (!fs::is_directory(dir)) throw InputError(directory, "", "a result directory (of glissade optimize)");
   json data;
-  data["format"] = "glissade-report-data-1";
+  data["format"] = "glissade-report-data-2";
   RobotSize size;
   const fs::path planFile = dir / "plan.json";
   data["plan"] = pagePlan(planFile.string(), *readJson(planFile, true), size);

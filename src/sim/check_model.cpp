@@ -36,8 +36,8 @@ void validate(const CheckModelOptions& o) {
 }
 
 // Checks that MuJoCo's qpos / qvel follow glissade's q / v order and returns the site id of
-// every foot.
-std::vector<int> footSites(const Model& model, const mjModel* m) {
+// every contact point.
+std::vector<int> contactSites(const Model& model, const mjModel* m) {
   if (m->nq != model.nq() || m->nv != model.nv())
     mismatch(model, "nq = " + std::to_string(m->nq) + ", nv = " + std::to_string(m->nv) + ", expected " +
                         std::to_string(model.nq()) + ", " + std::to_string(model.nv()));
@@ -55,9 +55,9 @@ std::vector<int> footSites(const Model& model, const mjModel* m) {
                           std::to_string(7 + j) + " / " + std::to_string(6 + j));
   }
   std::vector<int> sites;
-  for (const FootSpec& foot : model.feet()) {
-    const int id = mj_name2id(m, mjOBJ_SITE, foot.name.c_str());
-    if (id < 0) mismatch(model, "no site '" + foot.name + "'");
+  for (const ContactPoint& point : model.contacts()) {
+    const int id = mj_name2id(m, mjOBJ_SITE, point.name.c_str());
+    if (id < 0) mismatch(model, "no site '" + point.name + "'");
     sites.push_back(id);
   }
   return sites;
@@ -80,8 +80,8 @@ std::string_view checkedQuantityKey(CheckedQuantity quantity) {
   switch (quantity) {
     case CheckedQuantity::MassMatrix: return "mass_matrix";
     case CheckedQuantity::BiasForces: return "bias_forces";
-    case CheckedQuantity::FootPositions: return "foot_positions";
-    case CheckedQuantity::FootJacobians: return "foot_jacobians";
+    case CheckedQuantity::ContactPositions: return "contact_positions";
+    case CheckedQuantity::ContactJacobians: return "contact_jacobians";
   }
   return "";
 }
@@ -90,8 +90,8 @@ std::string_view checkedQuantityLabel(CheckedQuantity quantity) {
   switch (quantity) {
     case CheckedQuantity::MassMatrix: return "mass matrix";
     case CheckedQuantity::BiasForces: return "bias forces";
-    case CheckedQuantity::FootPositions: return "foot positions";
-    case CheckedQuantity::FootJacobians: return "foot Jacobians";
+    case CheckedQuantity::ContactPositions: return "contact positions";
+    case CheckedQuantity::ContactJacobians: return "contact Jacobians";
   }
   return "";
 }
@@ -112,13 +112,13 @@ CheckModelReport compareWithMujoco(const Model& model, MujocoModel& mujoco, cons
   validate(options);
   const mjModel* m = mujoco.model();
   mjData* d = mujoco.data();
-  const std::vector<int> sites = footSites(model, m);
-  const int nv = model.nv(), nf = model.nfeet();
+  const std::vector<int> sites = contactSites(model, m);
+  const int nv = model.nv(), nf = model.ncontacts();
 
   Data data = model.createData();
   RowMajorMatrix massMujoco(nv, nv), siteJacobian(3, nv);
-  Eigen::MatrixXd mass(nv, nv), footJacobian(3 * nf, nv);
-  Matrix3X footPosition(3, nf);
+  Eigen::MatrixXd mass(nv, nv), contactJacobian(3 * nf, nv);
+  Matrix3X contactPosition(3, nf);
   Eigen::VectorXd bias(nv), biasOurs(nv), v(nv);
   Eigen::Map<Eigen::VectorXd> qpos(d->qpos, m->nq), qvel(d->qvel, nv);
   const Eigen::Map<const Eigen::VectorXd> biasMujoco(d->qfrc_bias, nv);
@@ -146,21 +146,21 @@ CheckModelReport compareWithMujoco(const Model& model, MujocoModel& mujoco, cons
     bias = biasMujoco + massMujoco.leftCols<3>() * frameRate;    // h = T^T (c_mj + M_mj dT/dt v)
     bias.head<3>() = R.transpose() * bias.head<3>();
     for (int f = 0; f < nf; ++f) {
-      footPosition.col(f) = Eigen::Map<const Vec3>(d->site_xpos + 3 * sites[f]);
+      contactPosition.col(f) = Eigen::Map<const Vec3>(d->site_xpos + 3 * sites[f]);
       mj_jacSite(m, d, siteJacobian.data(), nullptr, sites[f]);
-      footJacobian.middleRows<3>(3 * f) = siteJacobian;  // J = J_mj T
-      footJacobian.block<3, 3>(3 * f, 0) = siteJacobian.leftCols<3>() * R;
+      contactJacobian.middleRows<3>(3 * f) = siteJacobian;  // J = J_mj T
+      contactJacobian.block<3, 3>(3 * f, 0) = siteJacobian.leftCols<3>() * R;
     }
 
     forwardKinematics(model, data, q);
-    footKinematics(model, data);
+    contactKinematics(model, data);
     crba(model, data);
     nonlinearEffects(model, data, v, biasOurs);
 
     record(worst(CheckedQuantity::MassMatrix), relativeError(data.M, mass), s);
     record(worst(CheckedQuantity::BiasForces), relativeError(biasOurs, bias), s);
-    record(worst(CheckedQuantity::FootPositions), relativeError(data.footPosition, footPosition), s);
-    record(worst(CheckedQuantity::FootJacobians), relativeError(data.footJacobian, footJacobian), s);
+    record(worst(CheckedQuantity::ContactPositions), relativeError(data.contactPosition, contactPosition), s);
+    record(worst(CheckedQuantity::ContactJacobians), relativeError(data.contactJacobian, contactJacobian), s);
   }
   return report;
 }

@@ -22,7 +22,9 @@ void require(bool ok, const std::string& what) {
 void validate(const MjcfOptions& o) {
   require(o.timestep > 0.0, "timestep must be > 0 s");
   require(o.friction >= 0.0, "friction must be >= 0");
-  require(!o.groundHeight || std::isfinite(*o.groundHeight), "groundHeight must be finite");
+  for (const GroundPlane& p : o.ground.planes)
+    require(p.point.allFinite() && p.normal.allFinite() && std::abs(p.normal.norm() - 1.0) < 1e-9,
+            "ground planes need a finite point and a unit normal");
   const ContactSoftness& c = o.contact;
   require(c.timeConstant > 0.0, "contact.timeConstant must be > 0 s");
   require(c.dampingRatio > 0.0, "contact.dampingRatio must be > 0");
@@ -108,8 +110,10 @@ class MjcfWriter {
         << options_.solverIterations << "\" tolerance=\"" << num(options_.solverTolerance)
         << "\" noslip_iterations=\"" << options_.noslipIterations << "\"/>\n"
         << "  <worldbody>\n";
-    if (options_.groundHeight)
-      os_ << "    <geom name=\"ground\" type=\"plane\" size=\"0 0 1\" pos=\"0 0 " << num(*options_.groundHeight)
+    const std::vector<GroundPlane>& planes = options_.ground.planes;
+    for (std::size_t i = 0; i < planes.size(); ++i)
+      os_ << "    <geom name=\"ground" << (i == 0 ? std::string() : "_" + std::to_string(i))
+          << "\" type=\"plane\" size=\"0 0 1\" pos=\"" << text(planes[i].point) << "\" zaxis=\"" << text(planes[i].normal)
           << "\" contype=\"0\" conaffinity=\"1\"" << contact_ << "/>\n";
     body(0, 2);
     os_ << "  </worldbody>\n  <actuator>\n";
@@ -137,7 +141,7 @@ class MjcfWriter {
     const PrincipalInertia principalInertia = principal(b.inertia.inertiaCom);
     os_ << pad << "  <inertial pos=\"" << text(b.inertia.com) << "\" mass=\"" << num(b.inertia.mass) << "\" diaginertia=\""
         << text(principalInertia.moments) << "\" quat=\"" << text(principalInertia.axes) << "\"/>\n";
-    for (const FootSpec& foot : model_.feet()) {
+    for (const ContactPoint& foot : model_.contacts()) {
       if (foot.body != i) continue;
       const double radius = std::max(foot.radius, kMinimumFootRadius);
       os_ << pad << "  <site name=\"" << escaped(foot.name) << "\" pos=\"" << text(foot.offset) << "\" size=\""

@@ -17,13 +17,14 @@ int breakdownWarnings(const mjData* d) {
 
 }  // namespace
 
-MjcfOptions plantMjcfOptions(double mu, double controlPeriod, const MujocoPlantSettings& settings) {
+MjcfOptions plantMjcfOptions(const ContactOptions& contact, double controlPeriod, const MujocoPlantSettings& settings) {
   if (!(controlPeriod > 0.0)) throw std::invalid_argument("MujocoPlant: the control period must be > 0 s");
   if (settings.substeps < 1) throw std::invalid_argument("MujocoPlantSettings: substeps must be >= 1");
   MjcfOptions o;
   o.timestep = controlPeriod / settings.substeps;
-  o.friction = mu;
-  o.groundHeight = settings.groundHeight;
+  if (!contact.ground) throw std::invalid_argument("MujocoPlant: no ground");
+  o.friction = contact.mu;
+  o.ground = contact.ground->geometry();
   o.ellipticCones = true;
   o.contact = settings.contact;
   o.solverIterations = settings.solverIterations;
@@ -32,18 +33,19 @@ MjcfOptions plantMjcfOptions(double mu, double controlPeriod, const MujocoPlantS
   return o;
 }
 
-MujocoPlant::MujocoPlant(const Model& model, double mu, double controlPeriod, const MujocoPlantSettings& settings)
+MujocoPlant::MujocoPlant(const Model& model, const ContactOptions& contact, double controlPeriod,
+                         const MujocoPlantSettings& settings)
     : model_(model),
       controlPeriod_(controlPeriod),
       substeps_(settings.substeps),
-      mujoco_(MujocoModel::fromXml(toMjcf(model, plantMjcfOptions(mu, controlPeriod, settings)),
+      mujoco_(MujocoModel::fromXml(toMjcf(model, plantMjcfOptions(contact, controlPeriod, settings)),
                                    model.name() + "_plant.xml")),
       x_(model.nq() + model.nv()),
-      footForces_(Matrix3X::Zero(3, model.nfeet())) {
-  for (const FootSpec& foot : model.feet()) {
-    const int id = mj_name2id(mujoco_.model(), mjOBJ_GEOM, foot.name.c_str());
-    if (id < 0) throw std::logic_error("MujocoPlant: the generated MJCF has no geom '" + foot.name + "'");
-    footGeoms_.push_back(id);
+      contactForces_(Matrix3X::Zero(3, model.ncontacts())) {
+  for (const ContactPoint& point : model.contacts()) {
+    const int id = mj_name2id(mujoco_.model(), mjOBJ_GEOM, point.name.c_str());
+    if (id < 0) throw std::logic_error("MujocoPlant: the generated MJCF has no geom '" + point.name + "'");
+    contactGeoms_.push_back(id);
   }
   baseBody_ = mj_name2id(mujoco_.model(), mjOBJ_BODY, model.body(0).name.c_str());
   if (baseBody_ < 1) throw std::logic_error("MujocoPlant: the generated MJCF has no body '" + model.body(0).name + "'");
@@ -66,7 +68,7 @@ void MujocoPlant::reset(const Eigen::Ref<const Eigen::VectorXd>& x) {
   toMujocoVelocity(model_, x.head(nq), x.tail(nv), qvel);
   mj_forward(m, d);  // mj_resetData also cleared xfrc_applied
   warnings_ = breakdownWarnings(d);
-  footForces_.setZero();
+  contactForces_.setZero();
   readState();
 }
 
@@ -80,13 +82,13 @@ bool MujocoPlant::advance(const Eigen::Ref<const Eigen::VectorXd>& tau) {
   const mjModel* m = mujoco_.model();
   mjData* d = mujoco_.data();
   Eigen::Map<Eigen::VectorXd>(d->ctrl, model_.nu()) = tau;
-  footForces_.setZero();
+  contactForces_.setZero();
   for (int s = 0; s < substeps_; ++s) {
     mj_step(m, d);  // the contacts of d are those of the state the step started from
     if (breakdownWarnings(d) != warnings_) return false;
-    accumulateFootForces();
+    accumulateContactForces();
   }
-  footForces_ /= substeps_;
+  contactForces_ /= substeps_;
   readState();
   return x_.allFinite();
 }
@@ -98,23 +100,23 @@ void MujocoPlant::readState() {
   fromMujocoVelocity(model_, x_.head(nq), Eigen::Map<const Eigen::VectorXd>(d->qvel, nv), x_.tail(nv));
 }
 
-void MujocoPlant::accumulateFootForces() {
+void MujocoPlant::accumulateContactForces() {
   const mjModel* m = mujoco_.model();
   const mjData* d = mujoco_.data();
   for (int i = 0; i < d->ncon; ++i) {
     const mjContact& c = d->contact[i];
     // The contact frame's first row is the normal from geom1 to geom2; the force is geom1's on geom2.
     double sign = 1.0;
-    auto foot = std::find(footGeoms_.begin(), footGeoms_.end(), c.geom2);
-    if (foot == footGeoms_.end()) {
-      foot = std::find(footGeoms_.begin(), footGeoms_.end(), c.geom1);
+    auto hit = std::find(contactGeoms_.begin(), contactGeoms_.end(), c.geom2);
+    if (hit == contactGeoms_.end()) {
+      hit = std::find(contactGeoms_.begin(), contactGeoms_.end(), c.geom1);
       sign = -1.0;
     }
-    if (foot == footGeoms_.end()) continue;
+    if (hit == contactGeoms_.end()) continue;
     mjtNum local[6];
     mj_contactForce(m, d, i, local);
     const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> frame(c.frame);
-    footForces_.col(foot - footGeoms_.begin()) += sign * (frame.transpose() * Vec3(local[0], local[1], local[2]));
+    contactForces_.col(hit - contactGeoms_.begin()) += sign * (frame.transpose() * Vec3(local[0], local[1], local[2]));
   }
 }
 

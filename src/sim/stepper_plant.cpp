@@ -25,7 +25,7 @@ StepperPlant::StepperPlant(const Model& model, double dt, const ContactOptions& 
       x_(stepper_.nx()),
       next_(stepper_.nx()),
       externalForce_(Eigen::VectorXd::Zero(model.nv())),
-      footForces_(Matrix3X::Zero(3, model.nfeet())) {
+      contactForces_(Matrix3X::Zero(3, model.ncontacts())) {
   x_ << model.qNominal(), Eigen::VectorXd::Zero(model.nv());
 }
 
@@ -33,7 +33,7 @@ void StepperPlant::reset(const Eigen::Ref<const Eigen::VectorXd>& x) {
   if (x.size() != stepper_.nx()) throw std::invalid_argument("StepperPlant::reset: x has the wrong size");
   x_ = x;
   baseForce_.setZero();
-  footForces_.setZero();
+  contactForces_.setZero();
 }
 
 bool StepperPlant::advance(const Eigen::Ref<const Eigen::VectorXd>& tau) {
@@ -44,7 +44,7 @@ bool StepperPlant::advance(const Eigen::Ref<const Eigen::VectorXd>& tau) {
   if (!usable(stepper_.step(data_, x_, tau, next_, &externalForce_))) return false;
   x_ = next_;
   const double dt = stepper_.options().dt;
-  for (int i = 0; i < footForces_.cols(); ++i) footForces_.col(i) = data_.contacts[i].impulse / dt;
+  for (int i = 0; i < contactForces_.cols(); ++i) contactForces_.col(i) = data_.contacts[i].impulse / dt;
   return true;
 }
 

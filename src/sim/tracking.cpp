@@ -51,14 +51,14 @@ Pose after(const Pose& start, const BaseMotion& m) {
   return {start.p + yawRotation(start.yaw) * m.displacement, start.yaw + m.yaw * kDegree};
 }
 
-// Mean horizontal distance of the feet from the base origin at configuration q [m].
+// Mean horizontal distance of the contact points from the base origin at configuration q [m].
 double feetReach(const Model& model, const Eigen::VectorXd& q) {
   Data data = model.createData();
   forwardKinematics(model, data, q);
-  footKinematics(model, data);
+  contactKinematics(model, data);
   double sum = 0.0;
-  for (int f = 0; f < model.nfeet(); ++f) sum += (data.footPosition.col(f) - q.head<3>()).head<2>().norm();
-  return sum / model.nfeet();
+  for (int f = 0; f < model.ncontacts(); ++f) sum += (data.contactPosition.col(f) - q.head<3>()).head<2>().norm();
+  return sum / model.ncontacts();
 }
 
 double taskValue(TaskMetric metric, const BaseMotion& m) {
@@ -99,20 +99,20 @@ TaskReport taskReport(const Model& model, const Plan& plan, const Plan& executed
   return t;
 }
 
-std::vector<FootForceReport> footReports(const Model& model, const Plan& plan, const Plan& executed,
-                                         const ContactClassification& classification) {
+std::vector<ContactForceReport> contactReports(const Model& model, const Plan& plan, const Plan& executed,
+                                               const ContactClassification& classification) {
   const int N = plan.knots(), S = executed.knots();
   const double openForce = classification.openForceFraction * model.totalMass() * model.gravity().norm();
-  std::vector<FootForceReport> feet;
-  for (int f = 0; f < model.nfeet(); ++f) {
-    FootForceReport r;
-    r.foot = model.feet()[f].name;
+  std::vector<ContactForceReport> contacts;
+  for (int f = 0; f < model.ncontacts(); ++f) {
+    ContactForceReport r;
+    r.contact = model.contact(f).name;
     std::vector<double> planned(S), actual(S);
     double squares = 0.0, impulse = 0.0, distant = 0.0;
     int agree = 0;
     for (int s = 0; s < S; ++s) {
-      planned[s] = plan.footForces[s % N](2, f);
-      actual[s] = executed.footForces[s](2, f);
+      planned[s] = plan.contactForces[s % N].col(f).dot(plan.contactNormals[s % N].col(f));
+      actual[s] = executed.contactForces[s].col(f).dot(executed.contactNormals[s].col(f));
       impulse += std::max(planned[s], 0.0);
       if (plan.gaps[s % N][f] > classification.liftOffGap) distant += std::max(planned[s], 0.0);
       squares += (actual[s] - planned[s]) * (actual[s] - planned[s]);
@@ -128,48 +128,54 @@ std::vector<FootForceReport> footReports(const Model& model, const Plan& plan, c
     }
     if (impulse > 0.0) r.plannedAtDistance = distant / impulse;
     r.correlation = correlation(planned, actual);
-    feet.push_back(r);
+    contacts.push_back(r);
   }
-  return feet;
+  return contacts;
 }
 
 }  // namespace
 
-void addFootKinematics(const Model& model, double groundHeight, const ContactClassification& classification, Plan& p) {
-  const int nq = model.nq(), nf = model.nfeet(), S = p.knots();
+void addContactKinematics(const Model& model, const ContactClassification& classification, Plan& p) {
+  const int nq = model.nq(), nf = model.ncontacts(), S = p.knots();
   const double openForce = classification.openForceFraction * model.totalMass() * model.gravity().norm();
+  const Ground& ground = *p.contact.ground;
   Data data = model.createData();
+  std::vector<ContactFrame> frames(nf);
   Eigen::VectorXd qm(nq), velocity(3 * nf);
   for (const Eigen::VectorXd& q : p.q) {
     forwardKinematics(model, data, q);
-    footKinematics(model, data);
-    p.footPositions.push_back(data.footPosition);
+    contactKinematics(model, data);
+    p.contactPositions.push_back(data.contactPosition);
   }
   for (int s = 0; s < S; ++s) {
     integrate(model, p.q[s], 0.5 * p.dt * p.v[s], qm);
     forwardKinematics(model, data, qm);
-    footKinematics(model, data);
+    contactKinematics(model, data);
+    contactFrames(model, data, ground, frames);
     Eigen::VectorXd gaps(nf);
-    for (int f = 0; f < nf; ++f) gaps[f] = data.footPosition(2, f) - model.feet()[f].radius - groundHeight;
-    p.gaps.push_back(gaps);
-    forwardKinematics(model, data, p.q[s + 1]);
-    footKinematics(model, data);
-    velocity = data.footJacobian * p.v[s + 1];
-    const Matrix3X velocities = Eigen::Map<const Matrix3X>(velocity.data(), 3, nf);
-    p.footVelocities.push_back(velocities);
-    std::vector<ContactMode> modes(nf);
+    Matrix3X normals(3, nf);
     for (int f = 0; f < nf; ++f) {
-      if (p.footForces[s](2, f) < openForce)
-        modes[f] = ContactMode::Open;
-      else
-        modes[f] = velocities.col(f).head<2>().norm() >= classification.slipSpeed ? ContactMode::Slip : ContactMode::Stick;
+      gaps[f] = frames[f].gap;
+      normals.col(f) = frames[f].normal();
     }
+    p.gaps.push_back(gaps);
+    p.contactNormals.push_back(normals);
+    forwardKinematics(model, data, p.q[s + 1]);
+    contactKinematics(model, data);
+    velocity = data.contactJacobian * p.v[s + 1];
+    const Matrix3X velocities = Eigen::Map<const Matrix3X>(velocity.data(), 3, nf);
+    p.contactVelocities.push_back(velocities);
+    std::vector<ContactMode> modes(nf);
+    for (int f = 0; f < nf; ++f)
+      modes[f] = contactMode(p.contactForces[s].col(f), velocities.col(f), normals.col(f), std::nullopt, openForce,
+                             classification);
     p.modes.push_back(std::move(modes));
   }
 }
 
-BasePosture basePosture(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q, double groundHeight) {
-  return {q[2] - groundHeight, std::acos(std::clamp(baseRotation(q.head(model.nq()))(2, 2), -1.0, 1.0)) / kDegree};
+BasePosture basePosture(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q, const Ground& ground) {
+  return {q[2] - ground.height(q[0], q[1]),
+          std::acos(std::clamp(baseRotation(q.head(model.nq()))(2, 2), -1.0, 1.0)) / kDegree};
 }
 
 BaseMotion baseMotion(const std::vector<Eigen::VectorXd>& q, int from, int to) {
@@ -226,22 +232,27 @@ void checkPlanFits(const Model& model, const Plan& plan, const std::string& file
   rows(plan.v, "v", model.nv(), "nv");
   rows(plan.u, "u", model.nu(), "nu");
   rows(plan.control, "control", model.nu(), "nu");
-  rows(plan.gaps, "gaps", model.nfeet(), "feet");
+  rows(plan.gaps, "gaps", model.ncontacts(), "contact points");
   for (std::size_t n = 0; n < plan.q.size(); ++n)
     if (std::abs(plan.q[n].segment<4>(3).norm() - 1.0) > 1e-6)
       throw InputError(file, "q[" + std::to_string(n) + "]", "a unit base quaternion (entries 3..6)");
-  for (std::size_t n = 0; n < plan.footForces.size(); ++n)
-    if (plan.footForces[n].cols() != model.nfeet() || !plan.footForces[n].allFinite())
-      throw InputError(file, "foot_forces[" + std::to_string(n) + "]",
-                       std::to_string(model.nfeet()) + " finite 3-vectors (one per foot" + robot + ")");
+  for (std::size_t n = 0; n < plan.contactForces.size(); ++n)
+    if (plan.contactForces[n].cols() != model.ncontacts() || !plan.contactForces[n].allFinite())
+      throw InputError(file, "contact_forces[" + std::to_string(n) + "]",
+                       std::to_string(model.ncontacts()) + " finite 3-vectors (one per contact point" + robot + ")");
+  for (std::size_t n = 0; n < plan.contactNormals.size(); ++n)
+    if (plan.contactNormals[n].cols() != model.ncontacts() || !plan.contactNormals[n].allFinite())
+      throw InputError(file, "contact_normals[" + std::to_string(n) + "]",
+                       std::to_string(model.ncontacts()) + " finite 3-vectors (one per contact point" + robot + ")");
 }
 
 TrackingReport trackPlan(const Model& model, const Plan& plan, const TrackingOptions& options) {
   validate(options);
   const int N = plan.knots(), nq = model.nq(), nv = model.nv(), nu = model.nu(), K = options.loops;
   if (N < 1 || !(plan.dt > 0.0) || static_cast<int>(plan.q.size()) != N + 1 || static_cast<int>(plan.v.size()) != N + 1 ||
-      static_cast<int>(plan.footForces.size()) != N || static_cast<int>(plan.gaps.size()) != N)
-    throw std::invalid_argument("trackPlan: incomplete plan (knots, dt, states, foot forces or gaps)");
+      static_cast<int>(plan.contactForces.size()) != N || static_cast<int>(plan.contactNormals.size()) != N ||
+      static_cast<int>(plan.gaps.size()) != N || !plan.contact.ground)
+    throw std::invalid_argument("trackPlan: incomplete plan (knots, dt, states, contact forces, normals, gaps or ground)");
   const bool mujoco = options.engine == TrackingEngine::Mujoco;
   const std::optional<int> ticksPerStep = mujoco ? controlTicksPerStep(options.rate, plan.dt) : std::optional<int>(1);
   require(ticksPerStep.has_value(), "rate * dt must be an integer >= 1 (the executed trajectory is sampled at the plan's knots)");
@@ -257,22 +268,20 @@ TrackingReport trackPlan(const Model& model, const Plan& plan, const TrackingOpt
   const PlanReference reference(model, plan);
 
   std::unique_ptr<Plant> plant;
-  double groundHeight = 0.0;
+  const Ground& ground = *plan.contact.ground;
   if (mujoco) {
-    plant = std::make_unique<MujocoPlant>(model, plan.contact.mu, period, options.mujoco);
+    plant = std::make_unique<MujocoPlant>(model, plan.contact, period, options.mujoco);
     r.timestep = period / options.mujoco.substeps;
-    groundHeight = options.mujoco.groundHeight;
   } else {
     plant = std::make_unique<StepperPlant>(model, plan.dt, plan.contact);
     r.timestep = plan.dt;
-    groundHeight = plan.contact.groundHeight;
   }
   Eigen::VectorXd x0(nq + nv);
   x0 << plan.q[0], plan.v[0];
   plant->reset(x0);
 
   double lowest = std::numeric_limits<double>::infinity();
-  for (const Eigen::VectorXd& q : plan.q) lowest = std::min(lowest, q[2] - groundHeight);
+  for (const Eigen::VectorXd& q : plan.q) lowest = std::min(lowest, basePosture(model, q, ground).height);
   r.fallHeight = options.fall.minHeightFraction * lowest;
   r.minBaseHeight = std::numeric_limits<double>::infinity();
 
@@ -281,7 +290,7 @@ TrackingReport trackPlan(const Model& model, const Plan& plan, const TrackingOpt
   // Joint errors and the fall bounds at one tick.
   const auto observe = [&](const Eigen::VectorXd& x, const JointReference& ref, double time) {
     for (int j = 0; j < nu; ++j) errors[j].push_back(std::abs(ref.q[j] - x[nq - nu + j]));
-    const auto [height, tilt] = basePosture(model, x, groundHeight);
+    const auto [height, tilt] = basePosture(model, x, ground);
     r.minBaseHeight = std::min(r.minBaseHeight, height);
     r.maxTilt = std::max(r.maxTilt, tilt);
     if (r.fell || !(height < r.fallHeight || tilt > options.fall.maxTilt)) return;
@@ -297,7 +306,7 @@ TrackingReport trackPlan(const Model& model, const Plan& plan, const TrackingOpt
   ex.v.push_back(plant->state().tail(nv));
   JointReference ref;
   Eigen::VectorXd command(nu), applied(nu), appliedSum(nu), commandSum(nu);
-  Matrix3X forceSum(3, model.nfeet());
+  Matrix3X forceSum(3, model.ncontacts());
   long saturated = 0, total = 0;
   int nextKnot = 0;  // the plan knot the execution has reached
   for (int k = 0; k < K && !r.fell && !r.diverged; ++k) {
@@ -317,12 +326,12 @@ TrackingReport trackPlan(const Model& model, const Plan& plan, const TrackingOpt
         }
         appliedSum += applied;
         commandSum += command;
-        forceSum += plant->footForces();
+        forceSum += plant->contactForces();
       }
       if (r.diverged) break;
       ex.u.push_back(appliedSum / ticks);
       ex.control.push_back(commandSum / ticks);
-      ex.footForces.push_back(forceSum / ticks);
+      ex.contactForces.push_back(forceSum / ticks);
       ex.status.push_back(StepStatus::Ok);
       ex.q.push_back(plant->state().head(nq));
       ex.v.push_back(plant->state().tail(nv));
@@ -335,7 +344,7 @@ TrackingReport trackPlan(const Model& model, const Plan& plan, const TrackingOpt
   }
   r.completed = ex.knots() == K * N;
   r.saturatedFraction = total > 0 ? static_cast<double>(saturated) / total : 0.0;
-  addFootKinematics(model, groundHeight, options.classification, ex);
+  addContactKinematics(model, options.classification, ex);
 
   std::vector<double> all;
   for (int j = 0; j < nu; ++j) {
@@ -344,7 +353,7 @@ TrackingReport trackPlan(const Model& model, const Plan& plan, const TrackingOpt
   }
   r.joints = summarize(std::move(all));
   r.task = taskReport(model, plan, ex, options);
-  r.feet = footReports(model, plan, ex, options.classification);
+  r.contacts = contactReports(model, plan, ex, options.classification);
   return r;
 }
 
@@ -417,9 +426,9 @@ std::string trackingToJson(const Model& model, const TrackingReport& r, const Tr
   for (int k = 0; k < model.nu(); ++k) joints[model.jointNames()[k]] = toJson(r.perJoint[k]);
   j["joint_tracking"] = {{"unit", "rad"}, {"overall", toJson(r.joints)}, {"joints", joints}};
 
-  json feet = json::object();
-  for (const FootForceReport& f : r.feet)
-    feet[f.foot] = {{"rms_error", f.rmsError},
+  json contacts = json::object();
+  for (const ContactForceReport& f : r.contacts)
+    contacts[f.contact] = {{"rms_error", f.rmsError},
                     {"correlation", optionalNumber(f.correlation)},
                     {"planned_mean", f.plannedMean},
                     {"executed_mean", f.executedMean},
@@ -427,7 +436,7 @@ std::string trackingToJson(const Model& model, const TrackingReport& r, const Tr
                     {"executed_peak", f.executedPeak},
                     {"contact_agreement", f.contactAgreement},
                     {"planned_at_distance", f.plannedAtDistance}};
-  j["foot_forces"] = {{"unit", "N"}, {"feet", feet}};
+  j["contact_forces"] = {{"unit", "N"}, {"contacts", contacts}};
   j["saturated_fraction"] = r.saturatedFraction;
   return j.dump(2) + "\n";
 }

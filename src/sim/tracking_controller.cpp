@@ -3,40 +3,9 @@
 #include <cassert>
 #include <stdexcept>
 
-#include "glissade/io/yaml_reader.hpp"
+#include "glissade/model/joint_values.hpp"
 
 namespace glissade {
-
-namespace {
-
-// Glob match, '*' standing for any (possibly empty) text.
-bool globMatch(std::string_view pattern, std::string_view name) {
-  if (pattern.empty()) return name.empty();
-  if (pattern.front() == '*')
-    return globMatch(pattern.substr(1), name) || (!name.empty() && globMatch(pattern, name.substr(1)));
-  return !name.empty() && pattern.front() == name.front() && globMatch(pattern.substr(1), name.substr(1));
-}
-
-// `key`: a number for every joint, or a mapping joint name / pattern -> number, onto `gains`.
-void readGains(const YamlReader& y, const YAML::Node& node, const std::string& key, const Model& model,
-               Eigen::VectorXd& gains) {
-  if (!node.IsMap()) {
-    gains.setConstant(y.nonNegative(node, key));
-    return;
-  }
-  for (const auto& [pattern, value] : y.entries(node, key)) {
-    const double gain = y.nonNegative(value, joinKey(key, pattern));
-    bool any = false;
-    for (int j = 0; j < model.nu(); ++j) {
-      if (!globMatch(pattern, model.jointNames()[j])) continue;
-      gains[j] = gain;
-      any = true;
-    }
-    if (!any) y.fail(joinKey(key, pattern), "a joint name or pattern matching a joint of '" + model.name() + "'");
-  }
-}
-
-}  // namespace
 
 TrackingGains TrackingGains::uniform(int nu, double kp, double kd) {
   return {Eigen::VectorXd::Constant(nu, kp), Eigen::VectorXd::Constant(nu, kd)};
@@ -47,8 +16,8 @@ TrackingGains loadTrackingGains(const std::string& path, const Model& model) {
   const YamlReader y(path);
   y.checkKeys(root, "", {"kp", "kd"});
   TrackingGains gains = TrackingGains::uniform(model.nu());
-  if (root["kp"]) readGains(y, root["kp"], "kp", model, gains.kp);
-  if (root["kd"]) readGains(y, root["kd"], "kd", model, gains.kd);
+  if (root["kp"]) readJointValues(y, root["kp"], "kp", model, gains.kp);
+  if (root["kd"]) readJointValues(y, root["kd"], "kd", model, gains.kd);
   return gains;
 }
 

@@ -2,6 +2,5 @@ add_library(glissade_solver STATIC
   ilqr.cpp
   linear_quadratic_problem.cpp
   riccati.cpp
-  shooting_problem.cpp
   thread_pool.cpp)
-target_link_libraries(glissade_solver PUBLIC glissade_headers)
+target_link_libraries(glissade_solver PUBLIC glissade_problem)

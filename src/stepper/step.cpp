@@ -7,6 +7,7 @@
 #include "glissade/model/state.hpp"
 #include "glissade/stepper/input_saturation.hpp"
 #include "glissade/stepper/stepper.hpp"
+#include "contact_frame_rows.hpp"
 
 namespace glissade {
 
@@ -21,15 +22,21 @@ const char* toString(StepStatus status) {
 }
 
 StepperData::StepperData(const Model& model)
-    : dynamics(model.createData()), qp(model.nfeet()), contacts(model.nfeet()), regimes(model.nfeet()) {
-  const int nq = model.nq(), nv = model.nv(), nu = model.nu(), nc = model.nfeet(), m = 3 * nc;
+    : appliedTorque(Eigen::VectorXd::Zero(model.nu())),
+      saturationSlope(Eigen::VectorXd::Ones(model.nu())),
+      dynamics(model.createData()),
+      frames(model.ncontacts()),
+      regimes(model.ncontacts()),
+      contacts(model.ncontacts()),
+      qp(model.ncontacts()) {
+  const int nq = model.nq(), nv = model.nv(), nu = model.nu(), nc = model.ncontacts(), m = 3 * nc;
   const int np = 2 * nv + nu;
   qm = Eigen::VectorXd::Zero(nq);
-  uHat = Eigen::VectorXd::Zero(nu);
-  uSlope = Eigen::VectorXd::Ones(nu);
   for (Eigen::VectorXd* v : {&w, &dInv, &vNext, &vMean}) *v = Eigen::VectorXd::Zero(nv);
-  for (Eigen::VectorXd* v : {&f, &y, &c, &zarg}) *v = Eigen::VectorXd::Zero(m);
+  for (Eigen::VectorXd* v : {&f, &y, &c, &zarg, &worldForces}) *v = Eigen::VectorXd::Zero(m);
   gaps = Eigen::VectorXd::Zero(nc);
+  contactJacobian = Eigen::MatrixXd::Zero(m, nv);
+  frameTerm = Eigen::MatrixXd::Zero(3, nv);
   JL = Eigen::MatrixXd::Zero(m, nv);
   JLD = Eigen::MatrixXd::Zero(m, nv);
   G = Eigen::MatrixXd::Zero(m, m);
@@ -49,7 +56,7 @@ StepStatus Stepper::step(StepperData& data, const Eigen::Ref<const Eigen::Vector
                          const Eigen::Ref<const Eigen::VectorXd>& u, Eigen::Ref<Eigen::VectorXd> xNext,
                          const Eigen::VectorXd* externalForce) const {
   const Model& model = model_;
-  const int nq = model.nq(), nv = model.nv(), nc = model.nfeet();
+  const int nq = model.nq(), nv = model.nv(), nc = model.ncontacts();
   const double dt = options_.dt;
   Data& dyn = data.dynamics;
   const auto q0 = x.head(nq);
@@ -59,17 +66,23 @@ StepStatus Stepper::step(StepperData& data, const Eigen::Ref<const Eigen::Vector
     return StepStatus::NonFinite;
   }
   if (options_.saturateInputs)
-    saturateInput(u, model.effortLimit(), data.uHat, &data.uSlope);
+    saturateInput(u, model.effortLimit(), data.appliedTorque, &data.saturationSlope);
   else
-    data.uHat = u;
+    data.appliedTorque = u;
 
   // 1. Forward-Euler half step of the positions.
   data.vMean = (0.5 * dt) * v0;
   integrate(model, q0, data.vMean, data.qm);
 
-  // 2. Contact quantities at the midpoint.
+  // 2. Contact quantities at the midpoint, each contact in its ground frame.
   forwardKinematics(model, dyn, data.qm);
-  footKinematics(model, dyn);
+  contactKinematics(model, dyn);
+  contactFrames(model, dyn, *options_.contact.ground, data.frames);
+  for (int i = 0; i < nc; ++i) {
+    data.gaps[i] = data.frames[i].gap;
+    detail::rowsInContactFrame(data.frames[i].rotation, model.supportDofs(model.contact(i).body), dyn.contactJacobian,
+                               i, data.contactJacobian);
+  }
   crba(model, dyn);
   if (!factorizeMassMatrix(model, dyn)) {
     xNext = x;
@@ -79,15 +92,13 @@ StepStatus Stepper::step(StepperData& data, const Eigen::Ref<const Eigen::Vector
   nonlinearEffects(model, dyn, v0, data.w);  // h(q_m, v0)
   if (externalForce) data.w -= *externalForce;
   data.w *= -dt;
-  data.w.tail(model.nu()) += dt * data.uHat;
+  data.w.tail(model.nu()) += dt * data.appliedTorque;
   solveLTranspose(model, dyn, data.w);
-  delassusMatrix(model, dyn, data.JL, data.G);
+  delassusMatrix(model, dyn, data.contactJacobian, data.JL, data.G);
   data.dInv = dyn.D.cwiseInverse();
   data.JLD.noalias() = data.JL * data.dInv.asDiagonal();
-  data.c.noalias() = dyn.footJacobian * v0;
+  data.c.noalias() = data.contactJacobian * v0;
   data.c.noalias() += data.JLD * data.w;
-  for (int i = 0; i < nc; ++i)
-    data.gaps[i] = groundGap(dyn.footPosition(2, i), model.feet()[i].radius, options_.contact);
   addContactTerms(data.gaps, dt, options_.contact, data.G, data.c);
 
   // 3. Contact impulses: the cone QP (1) or the exact Coulomb problem (options_.contact.friction).
@@ -112,9 +123,11 @@ StepStatus Stepper::step(StepperData& data, const Eigen::Ref<const Eigen::Vector
   if (nc > 0) classifyContacts(data.G, data.c, options_.contact.mu, data.f, data.regimes, 1e-6, friction);
   for (int i = 0; i < nc; ++i) {
     ContactState& s = data.contacts[i];
+    const Mat3& R = data.frames[i].rotation;
     s.gap = data.gaps[i];
-    s.impulse = data.f.segment<3>(3 * i);
-    s.velocity = data.y.segment<3>(3 * i);
+    s.impulse.noalias() = R * data.f.segment<3>(3 * i);
+    s.velocity.noalias() = R * data.y.segment<3>(3 * i);
+    s.normal = R.col(2);
     s.regime = data.regimes[i];
   }
   if (!xNext.allFinite()) return StepStatus::NonFinite;

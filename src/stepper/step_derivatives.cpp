@@ -4,6 +4,7 @@
 #include "glissade/dynamics/rnea_derivatives.hpp"
 #include "glissade/model/state.hpp"
 #include "glissade/stepper/stepper.hpp"
+#include "contact_frame_rows.hpp"
 
 namespace glissade {
 
@@ -28,7 +29,7 @@ StepStatus Stepper::stepDerivatives(StepperData& data, const Eigen::Ref<const Ei
   const StepStatus status = step(data, x, u, xNext);
   if (!usable(status)) return status;
   const Model& model = model_;
-  const int nq = model.nq(), nv = model.nv(), nu = model.nu(), nc = model.nfeet();
+  const int nq = model.nq(), nv = model.nv(), nu = model.nu(), nc = model.ncontacts();
   const double dt = options_.dt;
   const double mu = options_.contact.mu;
   Data& dyn = data.dynamics;
@@ -38,23 +39,40 @@ StepStatus Stepper::stepDerivatives(StepperData& data, const Eigen::Ref<const Ei
   // Residual F1 = dt RNEA(q_m, v0, (v+ - v0)/dt, f/dt) - dt S^T u_hat: derivatives in p = (q_m, v0, u_hat),
   // stored transposed and solved against L^T: Pt = (L^-T dF1/dp)^T.
   data.vMean = (data.vNext - v0) / dt;  // acceleration (vMean is reused below)
-  data.y = data.f / dt;                 // foot forces [N] (y is restored below)
-  rneaDerivatives(model, dyn, v0, data.vMean, data.y);
+  for (int i = 0; i < nc; ++i)          // world contact forces [N]
+    data.worldForces.segment<3>(3 * i).noalias() = data.frames[i].rotation * (data.f.segment<3>(3 * i) / dt);
+  rneaDerivatives(model, dyn, v0, data.vMean, data.worldForces);
   data.Pt.topRows(nv) = dt * dyn.dtau_dq.transpose();
   data.Pt.middleRows(nv, nv) = dt * dyn.dtau_dv.transpose() - dyn.M;
   data.Pt.bottomRows(nu).setZero();
   data.Pt.bottomRightCorner(nu, nu).diagonal().setConstant(-dt);
-  solveLTransposeRows(model, dyn, data.Pt);
 
-  // dy/dq_m at fixed (v+, f): foot velocity kinematics plus the gap terms on the normals.
-  footVelocityDerivative(model, dyn, data.vNext);
-  data.E = dyn.dFootVelocity_dq;
+  // dy/dq_m at fixed (v+, f): contact velocity kinematics in the contact frames plus the gap
+  // terms on the normals; frames that move with the contact add their terms (stepper.hpp).
+  contactVelocityDerivative(model, dyn, data.vNext);
   for (int i = 0; i < nc; ++i) {
+    const ContactFrame& frame = data.frames[i];
+    const auto Jw = dyn.contactJacobian.middleRows<3>(3 * i);
+    auto Ei = data.E.middleRows<3>(3 * i);
+    detail::rowsInContactFrame(frame.rotation, model.supportDofs(model.contact(i).body), dyn.dContactVelocity_dq, i,
+                               data.E);
+    if (!frame.constant) {
+      const Vec3 velocity = Jw * data.vNext, impulse = data.f.segment<3>(3 * i);
+      Mat3 T, U;
+      for (int k = 0; k < 3; ++k) {
+        T.col(k) = frame.rotationDerivative[k] * impulse;
+        U.col(k) = frame.rotationDerivative[k].transpose() * velocity;
+      }
+      Ei.noalias() += U * Jw;
+      data.frameTerm.noalias() = T.transpose() * Jw;
+      data.Pt.topRows(nv).noalias() -= Jw.transpose() * data.frameTerm;
+    }
     const double fn = data.f[3 * i + 2];
     const double slope = complementarityCorrection(data.gaps[i], options_.contact).derivative * fn +
                          driftCompensation(data.gaps[i], dt, options_.contact).derivative;
-    data.E.row(3 * i + 2) += slope * dyn.footJacobian.row(3 * i + 2);  // d gap / d q = d z / d q
+    for (int k = 0; k < nv; ++k) data.E(3 * i + 2, k) += slope * frame.gapGradient.dot(Jw.col(k));  // d gap / d q
   }
+  solveLTransposeRows(model, dyn, data.Pt);
   // J M^-1 dF1/dp - [E 0 0]
   data.rhs.noalias() = data.JLD * data.Pt.transpose();
   data.rhs.leftCols(nv) -= data.E;
@@ -119,7 +137,7 @@ StepStatus Stepper::stepDerivatives(StepperData& data, const Eigen::Ref<const Ei
   dvdv = dvdv0;
   dvdv.leftCols<6>().noalias() += dvdqm.leftCols<6>().lazyProduct((0.5 * dt) * Vm);
   dvdv.rightCols(nu) += (0.5 * dt) * dvdqm.rightCols(nu);
-  dvdu = dvduHat * data.uSlope.asDiagonal();
+  dvdu = dvduHat * data.saturationSlope.asDiagonal();
 
   auto dqdq = A.topLeftCorner(nv, nv);
   auto dqdv = A.topRightCorner(nv, nv);

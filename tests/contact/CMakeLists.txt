@@ -6,3 +6,5 @@ glissade_add_test(NAME contact_cone_qp_test SOURCES test_cone_qp.cpp
                   LIBS glissade_contact LABELS unit)
 glissade_add_test(NAME contact_coulomb_test SOURCES test_coulomb.cpp
                   LIBS glissade_contact LABELS unit)
+glissade_add_test(NAME contact_ground_test SOURCES test_ground.cpp
+                  LIBS glissade_contact glissade_numerics LABELS unit)

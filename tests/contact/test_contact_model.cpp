@@ -55,11 +55,22 @@ TEST(ContactModel, DriftCompensation) {
   EXPECT_EQ(driftCompensation(-0.002, dt, o).derivative, 0.0);
 }
 
-TEST(ContactModel, GroundGap) {
-  ContactOptions o;
-  o.groundHeight = 0.1;
-  EXPECT_NEAR(groundGap(0.12, 0.02, o), 0.0, 1e-16);
-  EXPECT_NEAR(groundGap(0.11, 0.02, o), -0.01, 1e-16);
+TEST(ContactModel, FlatGroundGapAndFrame) {
+  const FlatGround ground(0.1);
+  GroundQuery q;
+  ground.query(Vec3(0.3, -0.2, 0.12), 0.02, q);
+  EXPECT_NEAR(q.gap, 0.0, 1e-16);
+  ground.query(Vec3(5.0, 7.0, 0.11), 0.02, q);
+  EXPECT_NEAR(q.gap, -0.01, 1e-16);
+  EXPECT_TRUE(q.constantNormal);
+  ContactFrame frame;
+  contactFrame(q, frame);
+  EXPECT_EQ(frame.rotation, Mat3::Identity());  // t1, t2, n = world x, y, z exactly
+  EXPECT_TRUE(frame.constant);
+  EXPECT_EQ(ground.height(1.0, 2.0), 0.1);
+  ASSERT_EQ(ground.geometry().planes.size(), 1u);
+  EXPECT_EQ(ground.geometry().planes[0].point.z(), 0.1);
+  EXPECT_THROW(FlatGround(std::nan("")), std::invalid_argument);
 }
 
 TEST(ContactModel, AddContactTermsTouchesOnlyTheNormalEntries) {
@@ -99,8 +110,7 @@ TEST(ContactModel, OptionValidation) {
   EXPECT_NE(message([](ContactOptions& o) { o.c1 = INFINITY; }).find("c1"), std::string::npos);
   EXPECT_NE(message([](ContactOptions& o) { o.c2 = -1.0; }).find("c2"), std::string::npos);
   EXPECT_NE(message([](ContactOptions& o) { o.c3 = 0.0; }).find("c3"), std::string::npos);
-  EXPECT_NE(message([](ContactOptions& o) { o.groundHeight = NAN; }).find("groundHeight"),
-            std::string::npos);
+  EXPECT_NE(message([](ContactOptions& o) { o.ground = nullptr; }).find("ground"), std::string::npos);
   EXPECT_NE(message([](ContactOptions& o) { o.qp.tolerance = 0.0; }).find("tolerance"),
             std::string::npos);
   EXPECT_NE(message([](ContactOptions& o) { o.qp.maxIterations = 0; }).find("maxIterations"),

@@ -38,16 +38,16 @@ TEST_P(Derivatives, RneaMatchesFiniteDifferences) {
   for (int trial = 0; trial < 4; ++trial) {
     const Eigen::VectorXd q = randomConfiguration(m, rng);
     const Eigen::VectorXd v = randomVector(nv, rng), a = randomVector(nv, rng);
-    const Eigen::VectorXd F = randomVector(3 * m.nfeet(), rng, 20.0);
+    const Eigen::VectorXd F = randomVector(3 * m.ncontacts(), rng, 20.0);
     forwardKinematics(m, data, q);
-    footKinematics(m, data);
+    contactKinematics(m, data);
     rneaDerivatives(m, data, v, a, F);
     const Eigen::MatrixXd dq = data.dtau_dq, dv = data.dtau_dv, da = data.M;
     const Eigen::VectorXd tau = data.tau;
 
     auto tauOf = [&](const Eigen::VectorXd& qq, const Eigen::VectorXd& vv, const Eigen::VectorXd& aa) {
       forwardKinematics(m, data, qq);
-      footKinematics(m, data);
+      contactKinematics(m, data);
       rnea(m, data, vv, aa, F);
       return Eigen::VectorXd(data.tau);
     };
@@ -93,16 +93,16 @@ TEST_P(Derivatives, FootVelocityMatchesFiniteDifferences) {
     const Eigen::VectorXd q = randomConfiguration(m, rng);
     const Eigen::VectorXd v = randomVector(m.nv(), rng);
     forwardKinematics(m, data, q);
-    footKinematics(m, data);
-    footVelocityDerivative(m, data, v);
-    const Eigen::MatrixXd d = data.dFootVelocity_dq;
+    contactKinematics(m, data);
+    contactVelocityDerivative(m, data, v);
+    const Eigen::MatrixXd d = data.dContactVelocity_dq;
     const Eigen::MatrixXd dFd = fd::centralDifference(
         [&](const Eigen::VectorXd& qq, Eigen::VectorXd& y) {
           forwardKinematics(m, data, qq);
-          footKinematics(m, data);
-          y = data.footJacobian * v;
+          contactKinematics(m, data);
+          y = data.contactJacobian * v;
         },
-        q, m.nv(), fd::configurationRetraction(m), 3 * m.nfeet(), fd::euclideanDifference());
+        q, m.nv(), fd::configurationRetraction(m), 3 * m.ncontacts(), fd::euclideanDifference());
     EXPECT_LT(fd::relativeError(d, dFd), kTolerance) << label();
   }
 }
@@ -113,16 +113,16 @@ TEST_P(Derivatives, FootForceMatchesFiniteDifferences) {
   std::mt19937 rng(14);
   for (int trial = 0; trial < 4; ++trial) {
     const Eigen::VectorXd q = randomConfiguration(m, rng);
-    const Eigen::VectorXd F = randomVector(3 * m.nfeet(), rng, 20.0);
+    const Eigen::VectorXd F = randomVector(3 * m.ncontacts(), rng, 20.0);
     forwardKinematics(m, data, q);
-    footKinematics(m, data);
-    footForceDerivative(m, data, F);
-    const Eigen::MatrixXd d = data.dFootForce_dq;
+    contactKinematics(m, data);
+    contactForceDerivative(m, data, F);
+    const Eigen::MatrixXd d = data.dContactForce_dq;
     const Eigen::MatrixXd dFd = fd::centralDifference(
         [&](const Eigen::VectorXd& qq, Eigen::VectorXd& y) {
           forwardKinematics(m, data, qq);
-          footKinematics(m, data);
-          y = data.footJacobian.transpose() * F;
+          contactKinematics(m, data);
+          y = data.contactJacobian.transpose() * F;
         },
         q, m.nv(), fd::configurationRetraction(m), m.nv(), fd::euclideanDifference());
     EXPECT_LT(fd::relativeError(d, dFd), kTolerance) << label();
@@ -135,14 +135,14 @@ TEST_P(Derivatives, NothingAllocates) {
   std::mt19937 rng(15);
   const Eigen::VectorXd q = randomConfiguration(m, rng);
   const Eigen::VectorXd v = randomVector(m.nv(), rng), a = randomVector(m.nv(), rng);
-  const Eigen::VectorXd F = randomVector(3 * m.nfeet(), rng);
+  const Eigen::VectorXd F = randomVector(3 * m.ncontacts(), rng);
   testing::AllocationCounter counter;
   forwardKinematics(m, data, q);
-  footKinematics(m, data);
+  contactKinematics(m, data);
   rneaDerivatives(m, data, v, a, F);
   rneaDerivatives(m, data, v, a);
-  footVelocityDerivative(m, data, v);
-  footForceDerivative(m, data, F);
+  contactVelocityDerivative(m, data, v);
+  contactForceDerivative(m, data, F);
   EXPECT_EQ(counter.count(), 0u);
 }
 

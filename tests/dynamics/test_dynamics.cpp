@@ -27,7 +27,7 @@ std::vector<testing::TestRobot>& robots() {
 
 void computeAll(const Model& model, Data& data, const Eigen::VectorXd& q) {
   forwardKinematics(model, data, q);
-  footKinematics(model, data);
+  contactKinematics(model, data);
   crba(model, data);
 }
 
@@ -38,14 +38,14 @@ TEST_P(Dynamics, FootJacobianMatchesFiniteDifferences) {
   for (int trial = 0; trial < 5; ++trial) {
     const Eigen::VectorXd q = randomConfiguration(model, rng);
     computeAll(model, data, q);
-    const Eigen::MatrixXd J = data.footJacobian;
+    const Eigen::MatrixXd J = data.contactJacobian;
     auto positions = [&](const Eigen::VectorXd& qq, Eigen::VectorXd& y) {
       forwardKinematics(model, data, qq);
-      footKinematics(model, data);
-      y = Eigen::Map<const Eigen::VectorXd>(data.footPosition.data(), 3 * model.nfeet());
+      contactKinematics(model, data);
+      y = Eigen::Map<const Eigen::VectorXd>(data.contactPosition.data(), 3 * model.ncontacts());
     };
     const Eigen::MatrixXd Jfd = fd::centralDifference(positions, q, model.nv(), fd::configurationRetraction(model),
-                                                      3 * model.nfeet(), fd::euclideanDifference());
+                                                      3 * model.ncontacts(), fd::euclideanDifference());
     EXPECT_LT(fd::relativeError(J, Jfd), 1e-8) << robots()[GetParam()].label;
   }
 }
@@ -165,14 +165,14 @@ TEST_P(Dynamics, FootForcesEnterThroughTheJacobianTranspose) {
   const int nv = model.nv();
   const Eigen::VectorXd q = randomConfiguration(model, rng);
   const Eigen::VectorXd v = randomVector(nv, rng), a = randomVector(nv, rng);
-  const Eigen::VectorXd F = randomVector(3 * model.nfeet(), rng, 10.0);
+  const Eigen::VectorXd F = randomVector(3 * model.ncontacts(), rng, 10.0);
   computeAll(model, data, q);
   rnea(model, data, v, a);
   const Eigen::VectorXd tau0 = data.tau;
   rnea(model, data, v, a, F);
-  EXPECT_LT((tau0 - data.footJacobian.transpose() * F - data.tau).cwiseAbs().maxCoeff(), 1e-10);
+  EXPECT_LT((tau0 - data.contactJacobian.transpose() * F - data.tau).cwiseAbs().maxCoeff(), 1e-10);
   // Virtual work: the foot force does work F . (J v) = (J^T F) . v.
-  EXPECT_NEAR((tau0 - data.tau).dot(v), F.dot(data.footJacobian * v), 1e-9 * (1.0 + F.norm() * v.norm()));
+  EXPECT_NEAR((tau0 - data.tau).dot(v), F.dot(data.contactJacobian * v), 1e-9 * (1.0 + F.norm() * v.norm()));
 }
 
 TEST_P(Dynamics, NothingAllocates) {
@@ -181,14 +181,14 @@ TEST_P(Dynamics, NothingAllocates) {
   std::mt19937 rng(7);
   const Eigen::VectorXd q = randomConfiguration(model, rng);
   const Eigen::VectorXd v = randomVector(model.nv(), rng), a = randomVector(model.nv(), rng);
-  const Eigen::VectorXd F = randomVector(3 * model.nfeet(), rng);
+  const Eigen::VectorXd F = randomVector(3 * model.ncontacts(), rng);
   Eigen::VectorXd h(model.nv()), b = v;
-  const int m = 3 * model.nfeet();
+  const int m = 3 * model.ncontacts();
   Eigen::MatrixXd columns = Eigen::MatrixXd::Ones(model.nv(), 4), rows = Eigen::MatrixXd::Ones(m + 1, model.nv());
   Eigen::MatrixXd JL(m, model.nv()), G(m, m);
   testing::AllocationCounter counter;
   forwardKinematics(model, data, q);
-  footKinematics(model, data);
+  contactKinematics(model, data);
   crba(model, data);
   rnea(model, data, v, a, F);
   nonlinearEffects(model, data, v, h);
@@ -199,7 +199,7 @@ TEST_P(Dynamics, NothingAllocates) {
   solveL(model, data, b);
   solveLTransposeRows(model, data, rows);
   solveLRows(model, data, rows);
-  delassusMatrix(model, data, JL, G);
+  delassusMatrix(model, data, data.contactJacobian, JL, G);
   EXPECT_EQ(counter.count(), 0u);
 }
 

@@ -3,7 +3,7 @@ target_link_libraries(glissade_scenario_checks PUBLIC glissade_io GTest::gtest)
 target_compile_definitions(glissade_scenario_checks PRIVATE GLISSADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 glissade_add_test(NAME test_scenario SOURCES test_scenario.cpp
-  LIBS glissade_io nlohmann_json::nlohmann_json)
+  LIBS glissade_scenario_checks nlohmann_json::nlohmann_json)
 glissade_add_test(NAME test_gaits SOURCES test_gaits.cpp
   LIBS glissade_scenario_checks LABELS acceptance TIMEOUT 1200)
 glissade_add_test(NAME test_slipping SOURCES test_slipping.cpp

@@ -19,6 +19,13 @@ void expectPhysicallyConsistent(const Scenario& scenario, const OptimizationOutc
 /// Lift-offs of `foot` whose clearance is at least `clearance` [m].
 std::vector<LiftOff> liftOffsOf(const PlanMetrics& metrics, int foot, double clearance);
 
+/// The reference of the state term named `name` in `stack` (fails the test when there is none).
+Eigen::VectorXd stateReference(const CostStack& stack, const std::string& name);
+/// The activation weights of the entry named `name` in `stack`.
+Eigen::VectorXd termWeights(const CostStack& stack, const std::string& name);
+/// Whether some entry of `stack` has time windows (a gait hint).
+bool hasTimeWindows(const CostStack& stack);
+
 /// Relative error |actual - target| / |target|.
 double relativeError(double actual, double target);
 

@@ -12,6 +12,7 @@
 #include "glissade/io/plan_io.hpp"
 #include "glissade/io/scenario.hpp"
 #include "glissade/io/sweep.hpp"
+#include "scenario_checks.hpp"
 
 namespace glissade {
 namespace {
@@ -67,7 +68,7 @@ TEST(Scenario, DefaultsAndGoalReference) {
   EXPECT_EQ(s.knots, 100);
   EXPECT_TRUE(s.stepper.contact.driftCompensation);
   EXPECT_EQ(s.initialGuess, InitialGuess::GravityCompensation);
-  const Eigen::VectorXd& g = s.costs.goal.reference;
+  const Eigen::VectorXd g = testing::stateReference(s.costs.terminal, "goal");
   EXPECT_NEAR(g[0] - s.x0[0], 0.5, 1e-12);
   EXPECT_NEAR(g[1] - s.x0[1], 0.1, 1e-12);
   // Quaternion of a 90 degree yaw: (0, 0, sin 45, cos 45).
@@ -80,7 +81,7 @@ TEST(Scenario, JointPatternsSetWeights) {
                                       "horizon: 1.0\ncosts:\n  regularization:\n    joint_position: {'*': 1, '*_KFE': 5, LF_HAA: 7}\n");
   const Scenario s = loadScenario(f);
   const Model& m = *s.model;
-  const Eigen::VectorXd& w = s.costs.regularization.weights;
+  const Eigen::VectorXd w = testing::termWeights(s.costs.running, "regularization");
   EXPECT_DOUBLE_EQ(w[6 + m.jointIndex("LF_HAA")], 7.0);
   EXPECT_DOUBLE_EQ(w[6 + m.jointIndex("RH_KFE")], 5.0);
   EXPECT_DOUBLE_EQ(w[6 + m.jointIndex("RH_HFE")], 1.0);
@@ -92,7 +93,7 @@ TEST(Scenario, OverridesApplyBeforeValidation) {
   const Scenario s = loadScenario(f, {{"mu", "0.3"}, {"contact.drift_compensation", "false"}, {"costs.references.0.weight", "9"}});
   EXPECT_DOUBLE_EQ(s.stepper.contact.mu, 0.3);
   EXPECT_FALSE(s.stepper.contact.driftCompensation);
-  EXPECT_DOUBLE_EQ(s.costs.references[0].weights[6 + s.model->jointIndex("LF_KFE")], 9.0);
+  EXPECT_DOUBLE_EQ(testing::termWeights(s.costs.running, "reference 0")[6 + s.model->jointIndex("LF_KFE")], 9.0);
   expectInputError(f, "costs.references.3.weight", "an index below 1", {{"costs.references.3.weight", "1"}});
   expectInputError(f, "mu", "a finite number", {{"mu", "slippery"}});
   expectInputError(f, "mu", "a number in", {{"mu", "-1"}});
@@ -119,7 +120,19 @@ TEST(Scenario, BadInputNamesFileKeyAndExpectation) {
                                  "horizon: 1\ncosts:\n  references:\n    - {windows: [[1, 0.5]], joints: {LF_KFE: 1}, weight: 1}\n"),
                    "costs.references[0].windows[0]", "start < end");
   expectInputError(writeScenario("bad_foot", "horizon: 1\ncosts:\n  foot_heights:\n    - {foot: XF, height: 0.1, weight: 1}\n"),
-                   "costs.foot_heights[0].foot", "no foot 'XF'");
+                   "costs.foot_heights[0].foot", "no contact point 'XF'");
+  expectInputError(writeScenario("unknown_term", "horizon: 1\ncosts:\n  speed: {weight: 1}\n"), "costs.speed",
+                   "a registered cost term (base_velocity, foot_clearance, foot_heights, goal, input, joint_limits, "
+                   "references, regularization, torque_limits)");
+  expectInputError(writeScenario("duplicate_name",
+                                 "horizon: 1\ncosts:\n  references:\n    - {name: a, windows: [[0, 1]], joints: {LF_KFE: 1}, weight: 1}\n"
+                                 "    - {name: a, windows: [[0, 1]], joints: {LF_KFE: 1}, weight: 1}\n"),
+                   "costs.references[1]", "a cost term name used once");
+  expectInputError(writeScenario("bad_velocity", "horizon: 1\ncosts:\n  base_velocity: {linear: [0.3, 0, 0]}\n"),
+                   "costs.base_velocity.weights", "required key");
+  expectInputError(writeScenario("bad_clearance",
+                                 "horizon: 1\ncosts:\n  foot_clearance: {clearance: 0.05, weight: 1, contacts: [LF, XF]}\n"),
+                   "costs.foot_clearance.contacts[1]", "no contact point 'XF'");
   expectInputError(writeScenario("bad_solver", "horizon: 1\ncosts: {}\nsolver: {max_iterations: 0}\n"),
                    "solver.max_iterations", "an integer in");
   expectInputError(writeScenario("bad_mpc", "horizon: 1\ncosts: {}\nmpc: {update_period: 0.003}\n"),
@@ -187,15 +200,43 @@ TEST(Optimization, PlanAndSummaryRoundTrip) {
   EXPECT_EQ(c.mu, s.stepper.contact.mu);
   EXPECT_EQ(c.c1, s.stepper.contact.c1);
   EXPECT_EQ(c.c3, s.stepper.contact.c3);
-  EXPECT_EQ(c.groundHeight, s.stepper.contact.groundHeight);
+  EXPECT_EQ(c.ground->type(), "flat");
+  EXPECT_EQ(c.ground->height(0.0, 0.0), s.stepper.contact.ground->height(0.0, 0.0));
   std::ifstream in(dir / "summary.json");
   const nlohmann::json summary = nlohmann::json::parse(in);
   for (const char* key : {"scenario", "converged", "iterations", "final_cost", "wall_time", "mean_iteration_rate", "metrics", "history"})
     EXPECT_TRUE(summary.contains(key)) << key;
-  for (const char* key : {"base_displacement", "base_yaw_deg", "feet", "slip_distance", "max_cone_violation", "max_penetration"})
+  for (const char* key : {"base_displacement", "base_yaw_deg", "contacts", "slip_distance", "max_cone_violation", "max_penetration"})
     EXPECT_TRUE(summary["metrics"].contains(key)) << key;
-  EXPECT_EQ(summary["metrics"]["feet"].size(), 4u);
+  EXPECT_EQ(summary["metrics"]["contacts"].size(), 4u);
   EXPECT_THROW(readPlanJson((dir / "summary.json").string()), InputError);
+  // Every cost term is reported by its name.
+  EXPECT_TRUE(summary["final_cost_parts"].contains("goal"));
+  EXPECT_TRUE(summary["final_cost_parts"].contains("input"));
+  EXPECT_EQ(summary["final_cost_parts"].size(), 2u);
+
+  // A plan of an earlier version (glissade-plan-1: feet, flat ground at contact_model.ground_height)
+  // reads back the same, with vertical normals and its ground.
+  nlohmann::json old = nlohmann::json::parse(std::ifstream(dir / "plan.json"));
+  old["format"] = "glissade-plan-1";
+  for (const auto& [from, to] : {std::pair{"contact_positions", "foot_positions"}, std::pair{"contact_forces", "foot_forces"},
+                                 std::pair{"contact_velocities", "foot_velocities"}}) {
+    old[to] = old[from];
+    old.erase(from);
+  }
+  old["robot"]["feet"] = old["robot"]["contacts"];
+  old["robot"].erase("contacts");
+  old.erase("contact_normals");
+  old.erase("ground");
+  old["contact_model"]["ground_height"] = -0.05;
+  std::ofstream(dir / "old_plan.json") << old.dump();
+  const LoadedPlan earlier = readPlanJson((dir / "old_plan.json").string());
+  ASSERT_EQ(earlier.plan.knots(), s.knots);
+  EXPECT_EQ(earlier.plan.q, back.plan.q);
+  EXPECT_EQ(earlier.plan.contactForces, back.plan.contactForces);
+  EXPECT_EQ(earlier.plan.contact.ground->type(), "flat");
+  EXPECT_EQ(earlier.plan.contact.ground->height(0.0, 0.0), -0.05);
+  for (const Matrix3X& normals : earlier.plan.contactNormals) EXPECT_TRUE(normals.row(2).isOnes(0.0));
 }
 
 }  // namespace

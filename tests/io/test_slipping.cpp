@@ -38,7 +38,7 @@ TEST(Slipping, LockedHaaArcNeedsLoadedFeetToSlide) {
   for (const std::string& j : m.jointNames()) EXPECT_EQ(j.find("HAA"), std::string::npos) << j;
   const OptimizationOutcome o = optimizeScenario(s);
   ASSERT_FALSE(failed(o.status)) << toString(o.status);
-  const Vec3 target = s.costs.goal.reference.head<3>() - s.x0.head<3>();
+  const Vec3 target = testing::stateReference(s.costs.terminal, "goal").head<3>() - s.x0.head<3>();
   const Vec3& d = o.metrics.baseDisplacement;
   EXPECT_LT(relativeError(d.x(), target.x()), 0.10) << d.transpose();
   EXPECT_LT(relativeError(d.y(), target.y()), 0.10) << d.transpose();
@@ -57,11 +57,10 @@ TEST(Slipping, LockedHaaArcNeedsLoadedFeetToSlide) {
 TEST(Slipping, SkatingOnLowFrictionSlidesTheLoadedFeet) {
   const Scenario s = testing::shippedScenario("skate");
   ASSERT_DOUBLE_EQ(s.stepper.contact.mu, 0.3);
-  ASSERT_TRUE(s.costs.references.empty());  // no gait hints
-  ASSERT_TRUE(s.costs.footHeights.empty());
+  ASSERT_FALSE(testing::hasTimeWindows(s.costs.running));  // no gait hints
   const OptimizationOutcome o = optimizeScenario(s);
   ASSERT_FALSE(failed(o.status)) << toString(o.status);
-  const double target = s.costs.goal.reference[0] - s.x0[0];
+  const double target = testing::stateReference(s.costs.terminal, "goal")[0] - s.x0[0];
   EXPECT_LT(relativeError(o.metrics.baseDisplacement.x(), target), 0.05) << o.metrics.baseDisplacement.transpose();
   ASSERT_GT(o.metrics.loadedFootSteps, 0);
   const double sliding = double(o.metrics.slidingFootSteps) / o.metrics.loadedFootSteps;

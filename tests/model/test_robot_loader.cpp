@@ -125,10 +125,10 @@ TEST(AnymalModel, JointPlacementsAxesAndLimits) {
 
 TEST(AnymalModel, FeetAndNominalPose) {
   const Model m = loadRobot(shipped("anymal"));
-  ASSERT_EQ(m.nfeet(), 4);
+  ASSERT_EQ(m.ncontacts(), 4);
   const std::vector<std::string> names = {"LF", "LH", "RF", "RH"};
   for (int f = 0; f < 4; ++f) {
-    const FootSpec& foot = m.feet()[f];
+    const ContactPoint& foot = m.contacts()[f];
     SCOPED_TRACE(names[f]);
     EXPECT_EQ(foot.name, names[f]);
     EXPECT_EQ(foot.radius, 0.031);
@@ -158,11 +158,11 @@ TEST(HopperModel, Everything) {
   EXPECT_EQ(m.body(1).axis, Vec3::UnitX());
   EXPECT_EQ(m.body(2).axis, Vec3::UnitY());
   EXPECT_EQ(m.body(3).axis, Vec3::UnitY());
-  ASSERT_EQ(m.nfeet(), 1);
-  EXPECT_EQ(m.feet()[0].name, "foot");
-  EXPECT_EQ(m.feet()[0].body, 3);
-  EXPECT_EQ(m.feet()[0].radius, 0.02);
-  EXPECT_TRUE(m.feet()[0].offset.isApprox(Vec3(0.0, 0.0, -0.2), 1e-15));
+  ASSERT_EQ(m.ncontacts(), 1);
+  EXPECT_EQ(m.contacts()[0].name, "foot");
+  EXPECT_EQ(m.contacts()[0].body, 3);
+  EXPECT_EQ(m.contacts()[0].radius, 0.02);
+  EXPECT_TRUE(m.contacts()[0].offset.isApprox(Vec3(0.0, 0.0, -0.2), 1e-15));
   EXPECT_EQ(m.effortLimit(), Eigen::Vector3d(10, 15, 15));
   EXPECT_TRUE(m.velocityLimit().isConstant(20.0));
   EXPECT_EQ(m.positionLower(), Eigen::Vector3d(-0.6, -1.6, -2.6));
@@ -211,14 +211,14 @@ TEST(LoadRobot, PlacementsComposeThroughFixedFrames) {
   EXPECT_TRUE(X.R.isApprox(Rz(M_PI / 2) * Rz(0.5) * Ry(-0.2) * Rx(0.3), 1e-15));
   EXPECT_FALSE(X.R.isApprox(Rz(M_PI / 2) * Rx(0.3) * Ry(-0.2) * Rz(0.5), 1e-3));
   // A foot on a fixed link of the base: payload frame offset (0.1, 0, 0) is base (0.2, 0.1, 0).
-  ASSERT_EQ(m.nfeet(), 2);
-  const FootSpec& nose = m.feet()[1];
+  ASSERT_EQ(m.ncontacts(), 2);
+  const ContactPoint& nose = m.contacts()[1];
   EXPECT_EQ(nose.name, "nose");
   EXPECT_EQ(nose.body, 0);
   EXPECT_TRUE(nose.offset.isApprox(Vec3(0.2, 0.1, 0.0), 1e-15)) << nose.offset.transpose();
   EXPECT_EQ(nose.radius, 0.05);
   // A foot two fixed joints below the slide: rod -> ankle (0, 0, -0.1) -> toe (0.02, 0, 0).
-  const FootSpec& toe = m.feet()[0];
+  const ContactPoint& toe = m.contacts()[0];
   EXPECT_EQ(toe.body, 4);
   EXPECT_TRUE(toe.offset.isApprox(Vec3(0.02, 0.0, -0.1), 1e-15));
   EXPECT_EQ(toe.radius, 0.01);
@@ -257,7 +257,7 @@ TEST(LoadRobot, LockedJointsAreMergedAtTheirValue) {
   // slide origin (0, 0, -0.1), slide by 0.03 along -z, ankle (0, 0, -0.1), toe (0.02, 0, 0).
   const Vec3 kneeOrigin(0.0, 0.0, -0.2);
   const Vec3 toeInShin(0.02, 0.0, -0.23);
-  const FootSpec& toe = m.feet()[0];
+  const ContactPoint& toe = m.contacts()[0];
   EXPECT_EQ(toe.body, 2);
   EXPECT_TRUE(toe.offset.isApprox(kneeOrigin + Ry(0.5) * toeInShin, 1e-15)) << toe.offset.transpose();
 

@@ -56,7 +56,7 @@ const BadInput kYamlCases[] = {
   {"bad_duplicate_key.yaml", "bad_duplicate_key.yaml", "name", "(duplicate key)"},
   {"bad_foot_link.yaml", "bad_foot_link.yaml", "feet[0].link", "no link named 'claw'"},
   {"bad_duplicate_foot.yaml", "bad_duplicate_foot.yaml", "feet[1].name", "'toe' is used twice"},
-  {"bad_no_feet.yaml", "bad_no_feet.yaml", "feet", "a non-empty list of feet (got an empty list"},
+  {"bad_no_feet.yaml", "bad_no_feet.yaml", "feet", "a non-empty list of contact points (got an empty list"},
   {"bad_negative_radius.yaml", "bad_negative_radius.yaml", "feet[0].radius", "a radius >= 0 [m] (got -0.01)"},
   {"bad_base_unknown.yaml", "bad_base_unknown.yaml", "base", "no link named 'torso'"},
   {"bad_base_not_root.yaml", "bad_base_not_root.yaml", "base", "the root link of the URDF"},

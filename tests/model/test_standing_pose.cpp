@@ -27,9 +27,9 @@ TEST_P(StandingPose, EverySphereTouchesTheGround) {
   const Model m = loadRobot(shipped(GetParam()));
   Data d = m.createData();
   forwardKinematics(m, d, m.qNominal());
-  footKinematics(m, d);
-  for (int f = 0; f < m.nfeet(); ++f)
-    EXPECT_NEAR(d.footPosition(2, f) - m.feet()[f].radius, 0.0, 1e-9) << m.feet()[f].name;
+  contactKinematics(m, d);
+  for (int f = 0; f < m.ncontacts(); ++f)
+    EXPECT_NEAR(d.contactPosition(2, f) - m.contacts()[f].radius, 0.0, 1e-9) << m.contacts()[f].name;
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, StandingPose, ::testing::Values("anymal", "hopper"),
@@ -43,7 +43,7 @@ TEST(AnymalStanding, MatchesThePublicStandingPose) {
   forwardKinematics(m, d, m.qNominal());
   const double lift = m.qNominal()[2] - 0.4792;
   EXPECT_NEAR(lift, 0.0089, 1e-4);
-  for (const FootSpec& foot : m.feet()) {
+  for (const ContactPoint& foot : m.contacts()) {
     SCOPED_TRACE(foot.name);
     const double sx = foot.name[1] == 'F' ? 1.0 : -1.0, sy = foot.name[0] == 'L' ? 1.0 : -1.0;
     const Vec3 frame = d.oMi[foot.body].apply(foot.offset - Vec3(0.0, 0.0, 0.02325));
@@ -57,10 +57,10 @@ TEST(HopperStanding, CenterOfMassAboveTheFoot) {
   const Model m = loadRobot(shipped("hopper"));
   Data d = m.createData();
   forwardKinematics(m, d, m.qNominal());
-  footKinematics(m, d);
+  contactKinematics(m, d);
   const Vec3 com = centerOfMass(m, d);
-  EXPECT_NEAR(com.x(), d.footPosition(0, 0), 1e-3);
-  EXPECT_NEAR(com.y(), d.footPosition(1, 0), 1e-12);
+  EXPECT_NEAR(com.x(), d.contactPosition(0, 0), 1e-3);
+  EXPECT_NEAR(com.y(), d.contactPosition(1, 0), 1e-12);
 }
 
 }  // namespace

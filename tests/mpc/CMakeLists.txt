@@ -6,3 +6,5 @@ target_compile_definitions(test_mpc_cli PRIVATE GLISSADE_CLI="$<TARGET_FILE:glis
 add_dependencies(test_mpc_cli glissade_cli)
 glissade_add_test(NAME test_mpc_push_recovery SOURCES test_push_recovery.cpp LIBS glissade_mpc
   LABELS acceptance TIMEOUT 600)
+glissade_add_test(NAME test_mpc_time_windows SOURCES test_time_windows.cpp LIBS glissade_mpc
+  LABELS acceptance TIMEOUT 600)

@@ -7,7 +7,6 @@
 
 #include "allocation_counter.hpp"
 #include "glissade/dynamics/kinematics.hpp"
-#include "glissade/io/input_error.hpp"
 #include "glissade/model/data.hpp"
 #include "glissade/io/optimization.hpp"
 #include "glissade/io/scenario.hpp"
@@ -15,6 +14,7 @@
 #include "glissade/mpc/mpc_simulation.hpp"
 #include "glissade/sim/mujoco_plant.hpp"
 #include "glissade/sim/stepper_plant.hpp"
+#include "glissade/solver/linear_quadratic_problem.hpp"
 
 namespace glissade {
 namespace {
@@ -73,15 +73,31 @@ TEST(MpcMetrics, RecoveryTimeOvershootAndRuns) {
   EXPECT_EQ(longestRun({}), 0);
 }
 
-TEST(MpcController, RejectsDriftCompensation) {
-  const LocomotionProblem problem = scenarioProblem(pushRecovery());  // drift compensation on
-  EXPECT_THROW(MpcController(problem, pushRecovery().solver), std::invalid_argument);
+// The controller works on any ShootingProblem: on a linear-quadratic one, initialize() solves it
+// (one iteration is exact) and every update advances the problem's start time by the knots it
+// shifts, in the problem's time step (1 per knot here).
+TEST(MpcController, WorksOnAnyProblemAndAdvancesItsStartTime) {
+  LinearQuadraticProblem problem = LinearQuadraticProblem::random(4, 2, 20, 7);
+  SolverOptions options;
+  options.threads = 1;
+  MpcController controller(problem, options);
+  const Eigen::VectorXd x0 = Eigen::VectorXd::LinSpaced(4, -1.0, 1.0);
+  ASSERT_FALSE(failed(controller.initialize(x0, WarmStart{}, 2.5)));
+  EXPECT_EQ(problem.startTime(), 2.5);
+  controller.update(controller.policy().xs[3], 3);
+  EXPECT_EQ(problem.startTime(), 5.5);
+  EXPECT_EQ(controller.time(), 5.5);
+  controller.update(controller.policy().xs[2], 2);
+  EXPECT_EQ(problem.startTime(), 7.5);
+  Eigen::VectorXd u(2);
+  controller.control(0.0, controller.policy().xs[0], u);
+  EXPECT_TRUE(u.isApprox(controller.policy().us[0], 1e-12));
 }
 
 TEST(MpcController, UpdateAndControlDoNotAllocate) {
   Scenario s = pushRecovery();
   s.stepper.contact.driftCompensation = false;
-  const LocomotionProblem problem = scenarioProblem(s);
+  StageProblem problem = scenarioProblem(s);
   SolverOptions options = s.solver;
   options.threads = 1;  // the counter sees this thread only
   options.maxIterations = 5;
@@ -90,20 +106,19 @@ TEST(MpcController, UpdateAndControlDoNotAllocate) {
   ASSERT_FALSE(failed(controller.initialize(s.x0, WarmStart{guess.us, guess.xs, guess.Ks})));
   Eigen::VectorXd x = s.x0;
   x[1] += 0.003;  // measured 3 mm to the side
-  Eigen::VectorXd control(problem.nu()), tau(problem.nu());
+  Eigen::VectorXd control(problem.nu());
   controller.update(x, 0);  // warm up: everything is sized
   testing::AllocationCounter counter;
   const MpcUpdate& u = controller.update(x, 1);
-  controller.torque(0.0025, x, control, tau);
-  controller.plannedFootForces();
+  controller.control(0.0025, x, control);
   EXPECT_EQ(counter.count(), 0u);
   EXPECT_TRUE(u.adopted) << toString(u.status);
   EXPECT_GT(u.computeMs, 0.0);
+  EXPECT_EQ(problem.startTime(), s.stepper.dt);
   // At sigma = 0 the feedback vanishes on the plan's own first state.
-  controller.torque(0.0, controller.policy().xs[0], control, tau);
+  controller.control(0.0, controller.policy().xs[0], control);
   Eigen::VectorXd expected = controller.policy().us[0];
   EXPECT_TRUE(control.isApprox(expected, 1e-12));
-  EXPECT_TRUE(tau.allFinite());
 }
 
 // Base force: the stepper plant's generalized force and MuJoCo's xfrc_applied push a robot in the
@@ -123,7 +138,7 @@ TEST(Plants, BaseForceMovesTheRobotAlike) {
   Eigen::VectorXd x = s.x0;
   x[2] += 1.0;  // 1 m up: no contact during the test
   const Vec3 force(0.0, 200.0, 0.0);
-  MujocoPlant mujoco(model, 0.7, 0.0025);
+  MujocoPlant mujoco(model, s.stepper.contact, 0.0025);
   StepperPlant stepper(model, 0.0025, s.stepper.contact);
   const Eigen::VectorXd tau = Eigen::VectorXd::Zero(model.nu());
   const double sideways = 0.5 * force.y() / model.totalMass() * 0.1 * 0.1;  // after 0.1 s
@@ -160,19 +175,8 @@ TEST(MpcSimulation, InternalEngineHoldsStill) {
   EXPECT_EQ(r.executed.knots(), 50);
   EXPECT_EQ(r.failedUpdates, 0);
   EXPECT_LT(r.recovery.peakDeviation, 0.001);
-  for (const FootContactReport& f : r.feet) EXPECT_EQ(f.longestUnloaded, 0) << f.foot;
+  for (const ContactLoadReport& f : r.contacts) EXPECT_EQ(f.longestUnloaded, 0) << f.contact;
   for (const MpcUpdateRecord& u : r.updates) EXPECT_TRUE(std::isfinite(u.update.cost));
-}
-
-TEST(MpcSimulation, RejectsTimeActivatedCosts) {
-  const Scenario s = loadScenario(scenarioFile("push_recovery.yaml"),
-                                  {{"costs.references", "[{name: bend, windows: [[0, 0.1]], joints: {LF_KFE: -1.2}, weight: 1}]"}});
-  try {
-    runMpc(s, {});
-    FAIL() << "expected an InputError";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.key(), "costs.references");
-  }
 }
 
 }  // namespace

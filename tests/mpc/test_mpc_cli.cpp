@@ -45,10 +45,10 @@ TEST_F(MpcCli, BadInputExitsTwoNamingFileAndKey) {
   EXPECT_EQ(run.exitCode, 2) << run.output;
   EXPECT_NE(run.output.find("mpc.disturbances[0].force"), std::string::npos) << run.output;
 
-  run = runGlissade({"mpc", kScenario, "--set", "costs.foot_heights=[{foot: LF, height: 0.1, weight: 1, windows: [[0, 0.1]]}]",
+  run = runGlissade({"mpc", kScenario, "--set", "costs.foot_heights=[{foot: LX, height: 0.1, weight: 1, windows: [[0, 0.1]]}]",
                      "--out", (dir_ / "c").string()});
   EXPECT_EQ(run.exitCode, 2) << run.output;
-  EXPECT_NE(run.output.find("costs.foot_heights"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("costs.foot_heights[0].foot"), std::string::npos) << run.output;
 
   run = runGlissade({"mpc", kScenario, "--engine", "bullet", "--out", (dir_ / "d").string()});
   EXPECT_EQ(run.exitCode, 2) << run.output;
@@ -65,14 +65,14 @@ TEST_F(MpcCli, ShortInternalRunWritesItsFilesAndTheReport) {
   ASSERT_EQ(run.exitCode, 0) << run.output;
   EXPECT_NE(run.output.find("did not fall"), std::string::npos) << run.output;
   const json m = readJson(out / "mpc.json");
-  EXPECT_EQ(m["format"], "glissade-plan-1");
+  EXPECT_EQ(m["format"], "glissade-plan-2");
   EXPECT_EQ(m["knots"], 10);
   EXPECT_EQ(m["q"].size(), 11u);
-  EXPECT_EQ(m["foot_forces"].size(), 10u);
+  EXPECT_EQ(m["contact_forces"].size(), 10u);
   const json& u = m["mpc"];
   EXPECT_EQ(u["compute_ms"].size(), 10u);
-  EXPECT_EQ(u["planned_foot_forces"].size(), 10u);
-  EXPECT_EQ(u["planned_foot_forces"][0].size(), 4u);
+  EXPECT_EQ(u["planned_contact_forces"].size(), 10u);
+  EXPECT_EQ(u["planned_contact_forces"][0].size(), 4u);
   // Update 0 starts from the converged first plan; later updates take their one iteration.
   EXPECT_EQ(u["status"][0], "converged (expected decrease)");
   EXPECT_EQ(u["status"][5], "iteration limit");
@@ -84,10 +84,10 @@ TEST_F(MpcCli, ShortInternalRunWritesItsFilesAndTheReport) {
   EXPECT_TRUE(s["compute"]["time"]["median"].is_number());
   EXPECT_TRUE(s["compute"]["realtime_share"].is_number());
   EXPECT_TRUE(s["recovery"]["max_deviation"].is_number());
-  EXPECT_EQ(s["feet"].size(), 4u);
+  EXPECT_EQ(s["contacts"].size(), 4u);
   // The first plan, in the plan.json layout over the scenario's horizon, and the report of both.
   const json p = readJson(out / "plan.json");
-  EXPECT_EQ(p["format"], "glissade-plan-1");
+  EXPECT_EQ(p["format"], "glissade-plan-2");
   EXPECT_EQ(p["knots"], 50);
   EXPECT_TRUE(fs::is_regular_file(out / "report.html"));
   EXPECT_NE(run.output.find("report: "), std::string::npos) << run.output;

@@ -31,20 +31,20 @@ void report(const char* name, const MpcReport& r) {
               name, r.updates.size(), rec.peakDeviation, rec.peakTime, rec.drift, rec.recoveryTime.value_or(-1.0),
               rec.overshoot, 100.0 * rec.overshootFraction, r.compute.ms.median, r.compute.ms.p95, r.compute.ms.max,
               100.0 * r.compute.realtimeShare);
-  for (const FootContactReport& f : r.feet)
-    std::printf("  %s: min normal force %.1f N, longest unloaded %d updates (planned %d)\n", f.foot.c_str(),
+  for (const ContactLoadReport& f : r.contacts)
+    std::printf("  %s: min normal force %.1f N, longest unloaded %d updates (planned %d)\n", f.contact.c_str(),
                 f.minNormalForce, f.longestUnloaded, f.plannedLongestUnloaded);
   ::testing::Test::RecordProperty(std::string(name) + "_max_deviation_mm", std::to_string(1e3 * rec.peakDeviation));
   ::testing::Test::RecordProperty(std::string(name) + "_compute_p95_ms", std::to_string(r.compute.ms.p95));
 }
 
-// Mean planned normal force of foot f over the updates with time in [t0, t1).
+// Mean planned normal force of contact f over the updates with time in [t0, t1).
 double meanPlannedNormal(const MpcReport& r, int f, double t0, double t1) {
   double sum = 0.0;
   int count = 0;
   for (const MpcUpdateRecord& u : r.updates)
     if (u.time >= t0 - 1e-9 && u.time < t1 - 1e-9) {
-      sum += u.plannedFootForces(2, f);
+      sum += u.plannedContactForces.col(f).dot(u.plannedContactNormals.col(f));
       ++count;
     }
   return count > 0 ? sum / count : 0.0;
@@ -82,14 +82,14 @@ TEST(PushRecovery, LateralPushIsRejected) {
   // Planned forces shift to the left legs (LF, LH) during the push.
   const Model& model = *s.model;
   const double before = push.start, during = push.start + 0.2, release = push.start + push.duration;
-  for (int f = 0; f < model.nfeet(); ++f) {
-    const bool left = model.feet()[f].name[0] == 'L';
+  for (int f = 0; f < model.ncontacts(); ++f) {
+    const bool left = model.contacts()[f].name[0] == 'L';
     const double change = meanPlannedNormal(r, f, during, release) - meanPlannedNormal(r, f, 0.0, before);
-    std::printf("  %s planned normal force change during the push: %+.1f N\n", model.feet()[f].name.c_str(), change);
+    std::printf("  %s planned normal force change during the push: %+.1f N\n", model.contacts()[f].name.c_str(), change);
     if (left)
-      EXPECT_GT(change, 5.0) << model.feet()[f].name;
+      EXPECT_GT(change, 5.0) << model.contacts()[f].name;
     else
-      EXPECT_LT(change, -5.0) << model.feet()[f].name;
+      EXPECT_LT(change, -5.0) << model.contacts()[f].name;
   }
   // Back within 1 cm within 2 s of the release, overshoot below 10% of the peak.
   ASSERT_TRUE(rec.recoveryTime.has_value());
@@ -105,7 +105,7 @@ TEST(PushRecovery, StrongPushUnloadsAFootWithoutFalling) {
   EXPECT_FALSE(r.fell);
   EXPECT_FALSE(r.diverged);
   int longest = 0;
-  for (const FootContactReport& f : r.feet) longest = std::max(longest, f.longestUnloaded);
+  for (const ContactLoadReport& f : r.contacts) longest = std::max(longest, f.longestUnloaded);
   EXPECT_GE(longest, 3);
 }
 

@@ -11,8 +11,8 @@
 //                     grid and limit lines are grey: coloured pixels are drawn data)
 //   slider            after Home and End on the time slider: the state shown, its time, drawnPose(), and the
 //                     fraction of the 3D view's pixels that changed between the two
-//   steps             for every state, reached with ArrowRight from Home: state, and per foot drawnContact()
-//   contactModes      hook contactModes(foot) per foot name
+//   steps             for every state, reached with ArrowRight from Home: state, and per contact point drawnContact()
+//   contactModes      hook contactModes(contact) per contact point name
 //   slipSpeeds        hook plotData('slip-speed')
 //   modeColors        hook modeColors()
 import { mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
@@ -104,7 +104,7 @@ try {
   result.canvas = await imageStats(page, [startImage]);
   result.slider = { start, end, changed: (await imageStats(page, [startImage, endImage])).changed };
 
-  const feet = await hook('feet');
+  const contacts = await hook('contacts');
   result.steps = [];
   await settle(() => page.keyboard.press('Home'), 0);
   for (let k = 0; k < states; ++k) {
@@ -112,9 +112,9 @@ try {
     result.steps.push(await page.evaluate((names) => {
       const r = window.glissadeReport;
       return { state: r.state(), contacts: Object.fromEntries(names.map((f) => [f, r.drawnContact(f)])) };
-    }, feet));
+    }, contacts));
   }
-  result.contactModes = Object.fromEntries(await Promise.all(feet.map(async (f) => [f, await hook('contactModes', f)])));
+  result.contactModes = Object.fromEntries(await Promise.all(contacts.map(async (f) => [f, await hook('contactModes', f)])));
   result.slipSpeeds = await hook('plotData', 'slip-speed');
   result.modeColors = await hook('modeColors');
 

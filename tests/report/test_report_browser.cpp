@@ -74,8 +74,8 @@ TEST_F(ReportPage, DrawsTheMotionEveryPlotAndTheGhostAndTheSliderMovesTheRobot) 
   EXPECT_GT(r.at("canvas").at("width").get<int>(), 200);
   EXPECT_GT(r.at("canvas").at("deviation").get<double>(), 8.0) << r.at("canvas");
 
-  std::set<std::string> expected = {"foot-heights", "cost", "slip-speed", "com-cop"};
-  for (const json& f : plan.at("robot").at("feet")) {
+  std::set<std::string> expected = {"contact-heights", "cost", "slip-speed", "com-cop"};
+  for (const json& f : plan.at("robot").at("contacts")) {
     expected.insert("normal-force-" + f.at("name").get<std::string>());
     expected.insert("torques-" + f.at("name").get<std::string>());
   }
@@ -102,12 +102,12 @@ TEST_F(ReportPage, DrawsTheMotionEveryPlotAndTheGhostAndTheSliderMovesTheRobot) 
   const std::size_t N = plan.at("knots");
   EXPECT_EQ(slider.at("start").at("state"), 0);
   EXPECT_EQ(slider.at("end").at("state"), N);
-  for (std::size_t f = 0; f < plan.at("robot").at("feet").size(); ++f) {
-    expectNear3(slider.at("start").at("pose").at("robot").at("feet")[f], plan.at("foot_positions")[0][f], "foot at state 0");
-    expectNear3(slider.at("end").at("pose").at("robot").at("feet")[f], plan.at("foot_positions")[N][f], "foot at state N");
+  for (std::size_t f = 0; f < plan.at("robot").at("contacts").size(); ++f) {
+    expectNear3(slider.at("start").at("pose").at("robot").at("contacts")[f], plan.at("contact_positions")[0][f], "foot at state 0");
+    expectNear3(slider.at("end").at("pose").at("robot").at("contacts")[f], plan.at("contact_positions")[N][f], "foot at state N");
     ASSERT_EQ(slider.at("end").at("pose").at("ghosts").size(), 1u);
-    expectNear3(slider.at("end").at("pose").at("ghosts")[0].at("feet")[f],
-                executed.at("foot_positions")[executed.at("knots").get<std::size_t>()][f], "ghost foot at the end");
+    expectNear3(slider.at("end").at("pose").at("ghosts")[0].at("contacts")[f],
+                executed.at("contact_positions")[executed.at("knots").get<std::size_t>()][f], "ghost foot at the end");
   }
   const json& base0 = slider.at("start").at("pose").at("robot").at("base").at("position");
   const json& baseN = slider.at("end").at("pose").at("robot").at("base").at("position");
@@ -134,14 +134,14 @@ TEST_F(ReportPage, TimelineOfAnMpcRunSpansTheWholeRun) {
   const json& end = r.at("slider").at("end");
   EXPECT_NEAR(end.at("time").get<double>(), runEnd, 1e-9);
   EXPECT_EQ(end.at("state").get<std::size_t>(), N + static_cast<std::size_t>(std::lround((runEnd - planEnd) / plan.at("dt").get<double>())));
-  for (std::size_t f = 0; f < plan.at("robot").at("feet").size(); ++f) {
-    expectNear3(end.at("pose").at("robot").at("feet")[f], plan.at("foot_positions")[N][f], "robot foot held at the plan's end");
-    expectNear3(end.at("pose").at("ghosts")[0].at("feet")[f], executed.at("foot_positions")[M][f], "ghost foot at the run's end");
+  for (std::size_t f = 0; f < plan.at("robot").at("contacts").size(); ++f) {
+    expectNear3(end.at("pose").at("robot").at("contacts")[f], plan.at("contact_positions")[N][f], "robot foot held at the plan's end");
+    expectNear3(end.at("pose").at("ghosts")[0].at("contacts")[f], executed.at("contact_positions")[M][f], "ghost foot at the run's end");
   }
   // Every frame beyond the plan shows the plan's last step.
   const json& steps = r.at("steps");
   ASSERT_EQ(steps.size(), end.at("state").get<std::size_t>() + 1);
-  const std::string firstFoot = plan.at("robot").at("feet")[0].at("name");
+  const std::string firstFoot = plan.at("robot").at("contacts")[0].at("name");
   for (std::size_t k = N; k < steps.size(); ++k) EXPECT_EQ(steps[k].at("contacts").at(firstFoot).at("step"), N - 1) << "frame " << k;
 }
 
@@ -149,7 +149,7 @@ TEST_F(ReportPage, ShowsSlippingFeetSlippingWhenTheySlip) {
   const fs::path dir = optimize("lateral_slide", {"--no-report"});
   const json plan = readJsonFile(dir / "plan.json");
   const std::size_t N = plan.at("knots");
-  const json& feet = plan.at("robot").at("feet");
+  const json& feet = plan.at("robot").at("contacts");
   const json& contact = plan.at("contact");
 
   // The scenario must still make a foot slip at some steps and not at others.
@@ -183,12 +183,16 @@ TEST_F(ReportPage, ShowsSlippingFeetSlippingWhenTheySlip) {
       EXPECT_EQ(drawn.at("arrowColor"), colors.at(mode)) << "state " << k;
       EXPECT_EQ(drawn.at("coneColor"), colors.at(mode)) << "state " << k;
       EXPECT_EQ(drawn.at("coneVisible").get<bool>(), mode != "open") << "state " << k;
+      // The cone opens along the ground normal of the step.
+      for (int i = 0; i < 3; ++i)
+        EXPECT_NEAR(drawn.at("coneAxis")[i].get<double>(), plan.at("contact_normals")[n][f][i].get<double>(), 1e-6)
+            << "state " << k;
     }
-    // The slip-speed plot: |v_xy| of the contact point while loaded, nothing while open.
+    // The slip-speed plot: |v_t| of the contact point (flat ground: |v_xy|) while loaded, nothing while open.
     const json& series = r.at("slipSpeeds")[f];
     ASSERT_EQ(series.at("label"), name);
     for (std::size_t n = 0; n < N; ++n) {
-      const json& v = plan.at("foot_velocities")[n][f];
+      const json& v = plan.at("contact_velocities")[n][f];
       const json& plotted = series.at("values")[n];
       if (contact[n][f] == "open") {
         EXPECT_TRUE(plotted.is_null()) << "step " << n;

@@ -51,11 +51,11 @@ TEST_F(ReportCli, WritesOneSelfContainedPageNextToThePlanAndPrintsItsPath) {
     EXPECT_NE(html.find(name + " " + version.get<std::string>() + "\n"), std::string::npos) << name;
   const json data = pageData(html);
   const json plan = readJsonFile(dir / "plan.json");
-  EXPECT_EQ(data.at("format"), "glissade-report-data-1");
+  EXPECT_EQ(data.at("format"), "glissade-report-data-2");
   EXPECT_EQ(data.at("plan").at("knots"), plan.at("knots"));
   EXPECT_EQ(data.at("plan").at("contact"), plan.at("contact"));
   EXPECT_EQ(data.at("plan").at("robot").at("effort_limits").size(), plan.at("robot").at("joints").size());
-  EXPECT_NEAR(data.at("plan").at("foot_positions")[7][2][0].get<double>(), plan.at("foot_positions")[7][2][0].get<double>(), 1e-6);
+  EXPECT_NEAR(data.at("plan").at("contact_positions")[7][2][0].get<double>(), plan.at("contact_positions")[7][2][0].get<double>(), 1e-6);
   EXPECT_EQ(data.at("summary").at("history").at("normalized_cost").size(),
             readJsonFile(dir / "summary.json").at("history").size());
   EXPECT_TRUE(data.at("executed").empty());
@@ -117,14 +117,14 @@ TEST_F(ReportCli, BadInputExitsWithTwoNamingTheFileAndTheKey) {
       {"plan not JSON", [](const fs::path& dir) { std::ofstream(dir / "plan.json") << "{\"format\": "; }, "plan.json: valid JSON"},
       {"not a plan", edit("plan.json", [](json& j) { j["format"] = "something else"; }), "plan.json: format: a glissade plan"},
       {"missing key", edit("plan.json", [](json& j) { j.erase("body_positions"); }), "plan.json: body_positions: an array of 31 x 13 x 3 numbers (missing)"},
-      {"short row", edit("plan.json", [](json& j) { j["foot_forces"][3].erase(1); }), "plan.json: foot_forces[3]: an array of 30 x 4 x 3 numbers"},
+      {"short row", edit("plan.json", [](json& j) { j["contact_forces"][3].erase(1); }), "plan.json: contact_forces[3]: an array of 30 x 4 x 3 numbers"},
       {"bad mode", edit("plan.json", [](json& j) { j["contact"][0][1] = "skid"; }), "plan.json: contact[0][1]: an array of 30 x 4 of \"open\", \"stick\" or \"slip\""},
       {"bad parent", edit("plan.json", [](json& j) { j["robot"]["bodies"][2]["parent"] = 5; }), "plan.json: robot.bodies[2].parent: an integer in [0, 1]"},
       {"no effort limits", edit("plan.json", [](json& j) { j["robot"].erase("effort_limits"); }), "plan.json: robot.effort_limits"},
       {"summary not JSON", [](const fs::path& dir) { std::ofstream(dir / "summary.json") << "["; }, "summary.json: valid JSON"},
       {"summary history", edit("summary.json", [](json& j) { j["history"][0].erase("normalized_cost"); }), "summary.json: history[0].normalized_cost: a number (missing)"},
       {"summary status", edit("summary.json", [](json& j) { j["status"] = 3; }), "summary.json: status: a string"},
-      {"other robot", edit("trajectory.json", [](json& j) { j["robot"]["feet"].erase(0); }), "trajectory.json: robot.feet: the plan's robot (4 feet)"},
+      {"other robot", edit("trajectory.json", [](json& j) { j["robot"]["contacts"].erase(0); }), "trajectory.json: robot.contacts: the plan's robot (4 contacts)"},
       {"trajectory shape", edit("trajectory.json", [](json& j) { j["q"][0].erase(0); }), "trajectory.json: q[0]: an array of"},
   };
   for (const Case& c : cases) {

@@ -11,7 +11,7 @@ add_dependencies(test_sim_check_model_cli glissade_cli)
 
 # Tracking (sim/tracking.hpp): the library, the `glissade track` command and Table I (the last two
 # run the built tool; Table I optimizes the paper's scenarios, so it is an acceptance test).
-glissade_add_test(NAME test_sim_tracking SOURCES test_tracking.cpp LIBS glissade_sim glissade_ocp)
+glissade_add_test(NAME test_sim_tracking SOURCES test_tracking.cpp LIBS glissade_sim glissade_problem)
 glissade_add_test(NAME test_sim_track_cli SOURCES test_track_cli.cpp LIBS nlohmann_json::nlohmann_json)
 glissade_add_test(NAME test_sim_table1 SOURCES test_table1.cpp LIBS nlohmann_json::nlohmann_json
   LABELS acceptance TIMEOUT 3600)

@@ -30,7 +30,7 @@ ModelSpec specOf(const Model& model) {
   ModelSpec spec;
   spec.name = model.name();
   spec.bodies = model.bodies();
-  spec.feet = model.feet();
+  spec.contacts = model.contacts();
   spec.effortLimit = model.effortLimit();
   spec.velocityLimit = model.velocityLimit();
   spec.positionLower = model.positionLower();
@@ -82,8 +82,8 @@ TEST(CheckModel, DetectsAWrongInertia) {
     EXPECT_FALSE(mass.passed()) << robots()[r].label;
     EXPECT_FALSE(mass.passed(CheckedQuantity::MassMatrix)) << robots()[r].label << summary(mass);
     EXPECT_FALSE(mass.passed(CheckedQuantity::BiasForces)) << robots()[r].label << summary(mass);
-    EXPECT_TRUE(mass.passed(CheckedQuantity::FootPositions)) << robots()[r].label << summary(mass);
-    EXPECT_TRUE(mass.passed(CheckedQuantity::FootJacobians)) << robots()[r].label << summary(mass);
+    EXPECT_TRUE(mass.passed(CheckedQuantity::ContactPositions)) << robots()[r].label << summary(mass);
+    EXPECT_TRUE(mass.passed(CheckedQuantity::ContactJacobians)) << robots()[r].label << summary(mass);
 
     const CheckModelReport rotational = compareWithChanged(model, [&](ModelSpec& s) {
       s.bodies[0].inertia.inertiaCom(0, 0) *= 1.0001;
@@ -94,13 +94,13 @@ TEST(CheckModel, DetectsAWrongInertia) {
 
 TEST(CheckModel, DetectsWrongGeometry) {
   const Model& model = robots()[kAnymal].model;
-  const CheckModelReport foot = compareWithChanged(model, [](ModelSpec& s) { s.feet[0].offset.z() += 1e-6; });
-  EXPECT_FALSE(foot.passed(CheckedQuantity::FootPositions)) << summary(foot);
+  const CheckModelReport foot = compareWithChanged(model, [](ModelSpec& s) { s.contacts[0].offset.z() += 1e-6; });
+  EXPECT_FALSE(foot.passed(CheckedQuantity::ContactPositions)) << summary(foot);
   EXPECT_TRUE(foot.passed(CheckedQuantity::MassMatrix)) << summary(foot);
 
   const CheckModelReport placement = compareWithChanged(model, [](ModelSpec& s) { s.bodies[2].placement.p.x() += 1e-6; });
   EXPECT_FALSE(placement.passed(CheckedQuantity::MassMatrix)) << summary(placement);
-  EXPECT_FALSE(placement.passed(CheckedQuantity::FootPositions)) << summary(placement);
+  EXPECT_FALSE(placement.passed(CheckedQuantity::ContactPositions)) << summary(placement);
 
   const CheckModelReport gravity = compareWithChanged(model, [](ModelSpec& s) { s.gravity.z() = -9.80; });
   EXPECT_FALSE(gravity.passed(CheckedQuantity::BiasForces)) << summary(gravity);

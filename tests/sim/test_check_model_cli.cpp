@@ -31,7 +31,7 @@ TEST_F(CheckModelCli, AnymalPassesAndWritesJson) {
   const std::string json = (dir_ / "out.json").string();
   const CommandRun run = runGlissade({"check-model", robot("anymal"), "--samples", "20", "--json", json});
   EXPECT_EQ(run.exitCode, 0) << run.output;
-  for (const char* label : {"mass matrix", "bias forces", "foot positions", "foot Jacobians", "PASSED"})
+  for (const char* label : {"mass matrix", "bias forces", "contact positions", "contact Jacobians", "PASSED"})
     EXPECT_NE(run.output.find(label), std::string::npos) << label << "\n" << run.output;
   std::ifstream in(json);
   ASSERT_TRUE(in) << json;
@@ -39,7 +39,7 @@ TEST_F(CheckModelCli, AnymalPassesAndWritesJson) {
   EXPECT_EQ(j.at("model"), "anymal");
   EXPECT_EQ(j.at("samples"), 20);
   EXPECT_EQ(j.at("passed"), true);
-  for (const char* key : {"mass_matrix", "bias_forces", "foot_positions", "foot_jacobians"}) {
+  for (const char* key : {"mass_matrix", "bias_forces", "contact_positions", "contact_jacobians"}) {
     const nlohmann::json& q = j.at("quantities").at(key);
     EXPECT_LE(q.at("worst_relative_error").get<double>(), 1e-9) << key;
     EXPECT_EQ(q.at("passed"), true) << key;

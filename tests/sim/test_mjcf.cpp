@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "dynamics_fixture.hpp"
+#include "glissade/contact/flat_ground.hpp"
 #include "glissade/sim/mjcf.hpp"
 #include "glissade/sim/mujoco_model.hpp"
 
@@ -28,7 +29,7 @@ double relative(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
 }
 
 // A base with two revolute children at x = +-0.1 m; feet as given.
-Model handMadeModel(const std::vector<FootSpec>& feet, const std::string& baseName = "base") {
+Model handMadeModel(const std::vector<ContactPoint>& feet, const std::string& baseName = "base") {
   ModelSpec spec;
   spec.name = "hand made";
   BodySpec base;
@@ -44,7 +45,7 @@ Model handMadeModel(const std::vector<FootSpec>& feet, const std::string& baseNa
     link.inertia = {0.5, Vec3(0.0, 0.0, -0.1), Vec3(0.002, 0.002, 0.001).asDiagonal()};
     spec.bodies.push_back(link);
   }
-  spec.feet = feet;
+  spec.contacts = feet;
   spec.effortLimit = spec.velocityLimit = spec.positionUpper = Eigen::VectorXd::Ones(2);
   spec.positionLower = -Eigen::VectorXd::Ones(2);
   spec.qNominal = Eigen::VectorXd::Zero(9);
@@ -103,9 +104,9 @@ TEST_P(MjcfRobot, LoadsWithTheSameTreeOrderAndInertias) {
     EXPECT_EQ(m->actuator_forcelimited[k], 0) << label;
   }
   // Feet: a site and a colliding sphere each; nothing else has geometry.
-  ASSERT_EQ(m->nsite, model.nfeet()) << label;
-  ASSERT_EQ(m->ngeom, model.nfeet()) << label;
-  for (const FootSpec& foot : model.feet()) {
+  ASSERT_EQ(m->nsite, model.ncontacts()) << label;
+  ASSERT_EQ(m->ngeom, model.ncontacts()) << label;
+  for (const ContactPoint& foot : model.contacts()) {
     const int site = mj_name2id(m, mjOBJ_SITE, foot.name.c_str());
     const int geom = mj_name2id(m, mjOBJ_GEOM, foot.name.c_str());
     ASSERT_GE(site, 0) << label;
@@ -129,7 +130,7 @@ TEST(Mjcf, AppliesThePhysicsOptions) {
   MjcfOptions options;
   options.timestep = 0.0025;
   options.friction = 0.8;
-  options.groundHeight = -0.25;
+  options.ground = FlatGround(-0.25).geometry();
   options.ellipticCones = true;
   options.contact = {0.004, 0.9, 0.95, 0.98, 0.002, 0.4, 3.0};
   options.solverIterations = 37;
@@ -162,12 +163,33 @@ TEST(Mjcf, AppliesThePhysicsOptions) {
   EXPECT_EQ(MujocoModel::fromXml(toMjcf(model, options)).model()->opt.cone, mjCONE_PYRAMIDAL);
 }
 
+// Every plane of the ground's geometry becomes a plane geom through its point with its normal as
+// z axis (the ground interface's geometry, contact/ground.hpp).
+TEST(Mjcf, WritesEveryGroundPlane) {
+  const Model model = handMadeModel({{"foot", 1, Vec3(0.0, 0.0, -0.2), 0.03}});
+  MjcfOptions options;
+  const Vec3 tilted = Vec3(std::sin(0.3), 0.0, std::cos(0.3));
+  options.ground.planes = {{Vec3(0.0, 0.0, -0.1), Vec3::UnitZ()}, {Vec3(1.0, 2.0, 0.5), tilted}};
+  MujocoModel mujoco = MujocoModel::fromXml(toMjcf(model, options));
+  mj_forward(mujoco.model(), mujoco.data());
+  const char* names[] = {"ground", "ground_1"};
+  for (int i = 0; i < 2; ++i) {
+    const int g = mj_name2id(mujoco.model(), mjOBJ_GEOM, names[i]);
+    ASSERT_GE(g, 0) << names[i];
+    EXPECT_EQ(mujoco.model()->geom_type[g], mjGEOM_PLANE);
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(mujoco.data()->geom_xmat + 9 * g);
+    const Eigen::Map<const Vec3> p(mujoco.data()->geom_xpos + 3 * g);
+    EXPECT_LT((R.col(2) - options.ground.planes[i].normal).norm(), 1e-12) << names[i];
+    EXPECT_LT((p - options.ground.planes[i].point).norm(), 1e-15) << names[i];
+  }
+}
+
 TEST(Mjcf, FeetTouchTheGroundButNotEachOther) {
   // Two coincident feet on sibling links, both 1 cm into the ground: two contacts, each with the
   // ground (MuJoCo never collides geoms of one body, nor of a parent and child, so siblings).
   const Model model = handMadeModel({{"a", 1, Vec3(-0.1, 0.0, 0.0), 0.05}, {"b", 2, Vec3(0.1, 0.0, 0.0), 0.05}});
   MjcfOptions options;
-  options.groundHeight = 0.0;
+  options.ground = FlatGround(0.0).geometry();
   MujocoModel mujoco = MujocoModel::fromXml(toMjcf(model, options));
   mjData* d = mujoco.data();
   d->qpos[2] = 0.04;
@@ -203,7 +225,8 @@ TEST(Mjcf, RejectsOutOfRangeOptions) {
   };
   rejects([](MjcfOptions& o) { o.timestep = 0.0; });
   rejects([](MjcfOptions& o) { o.friction = -0.1; });
-  rejects([](MjcfOptions& o) { o.groundHeight = std::numeric_limits<double>::quiet_NaN(); });
+  rejects([](MjcfOptions& o) { o.ground.planes = {{Vec3(0.0, 0.0, std::nan("")), Vec3::UnitZ()}}; });
+  rejects([](MjcfOptions& o) { o.ground.planes = {{Vec3::Zero(), Vec3(0.0, 0.0, 2.0)}}; });
   rejects([](MjcfOptions& o) { o.contact.timeConstant = 0.0; });
   rejects([](MjcfOptions& o) { o.contact.impedanceMax = 1.0; });
   rejects([](MjcfOptions& o) { o.contact.impedancePower = 0.5; });

@@ -108,10 +108,10 @@ TEST(LongWalk, FourteenStepTrotRunsOpenLoopInMujocoWithoutFalling) {
   const std::pair<const char*, const char*> pairs[] = {{"LF", "RH"}, {"RF", "LH"}};
   for (int p = 0; p < 2; ++p)
     for (const nlohmann::json& a : events) {
-      if (a.at("foot") != pairs[p].first || a.at("clearance").get<double>() < 0.03) continue;
+      if (a.at("contact") != pairs[p].first || a.at("clearance").get<double>() < 0.03) continue;
       const double start = a.at("start"), end = a.at("end");
       for (const nlohmann::json& b : events)
-        if (b.at("foot") == pairs[p].second && b.at("clearance").get<double>() >= 0.03 &&
+        if (b.at("contact") == pairs[p].second && b.at("clearance").get<double>() >= 0.03 &&
             b.at("start").get<double>() < end && start < b.at("end").get<double>()) {
           steps.push_back({start, end, p});
           break;

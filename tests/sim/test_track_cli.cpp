@@ -55,7 +55,7 @@ TEST_F(TrackCli, InternalEngineWithZeroGainsReproducesThePlan) {
   ASSERT_EQ(run.exitCode, 0) << run.output;
   const json plan = readJson(plan_), executed = readJson(out("internal") + "/trajectory.json");
   ASSERT_EQ(executed.at("knots"), plan.at("knots"));
-  for (const char* key : {"q", "v", "u", "foot_positions", "gaps"})
+  for (const char* key : {"q", "v", "u", "contact_positions", "gaps"})
     EXPECT_EQ(executed.at(key), plan.at(key)) << key;  // bit for bit, through the JSON text
   const json tracking = readJson(out("internal") + "/tracking.json");
   EXPECT_EQ(tracking.at("engine"), "internal");
@@ -72,7 +72,7 @@ TEST_F(TrackCli, MujocoEngineWritesTrackingAndTrajectory) {
   const json t = readJson(out("mujoco") + "/tracking.json");
   for (const char* key : {"format", "plan", "scenario", "robot", "engine", "mujoco_version", "control_rate", "timestep",
                           "loops", "duration", "gains", "completed", "fell", "diverged", "fall", "base", "task",
-                          "joint_tracking", "foot_forces", "saturated_fraction"})
+                          "joint_tracking", "contact_forces", "saturated_fraction"})
     EXPECT_TRUE(t.contains(key)) << key;
   EXPECT_EQ(t.at("format"), "glissade-tracking-1");
   EXPECT_EQ(t.at("engine"), "mujoco");
@@ -95,16 +95,16 @@ TEST_F(TrackCli, MujocoEngineWritesTrackingAndTrajectory) {
   EXPECT_LE(joints.at("overall").at("median").get<double>(), joints.at("overall").at("p95").get<double>());
   EXPECT_LE(joints.at("overall").at("p95").get<double>(), joints.at("overall").at("max").get<double>());
   for (const char* foot : {"LF", "LH", "RF", "RH"}) {
-    const json& f = t.at("foot_forces").at("feet").at(foot);
+    const json& f = t.at("contact_forces").at("contacts").at(foot);
     for (const char* key : {"rms_error", "correlation", "planned_mean", "executed_mean", "planned_peak", "executed_peak",
                             "contact_agreement", "planned_at_distance"})
       EXPECT_TRUE(f.contains(key)) << foot << " " << key;
   }
   const json plan = readJson(plan_), executed = readJson(out("mujoco") + "/trajectory.json");
-  EXPECT_EQ(executed.at("format"), "glissade-plan-1");
+  EXPECT_EQ(executed.at("format"), "glissade-plan-2");
   EXPECT_EQ(executed.at("knots"), plan.at("knots"));
-  for (const char* key : {"time", "q", "v", "u", "control", "body_positions", "foot_positions", "foot_forces",
-                          "foot_velocities", "gaps", "contact"})
+  for (const char* key : {"time", "q", "v", "u", "control", "body_positions", "contact_positions", "contact_forces",
+                          "contact_velocities", "contact_normals", "gaps", "contact"})
     EXPECT_EQ(executed.at(key).size(), plan.at(key).size()) << key;
 }
 
@@ -140,7 +140,7 @@ TEST_F(TrackCli, FallExitsOne) {
 
 TEST_F(TrackCli, BadInputExitsTwo) {
   const std::string hopper = std::string(GLISSADE_SOURCE_DIR) + "/models/hopper/hopper.yaml";
-  const std::string malformed = file("malformed.json", "{\"format\": \"glissade-plan-1\", ");
+  const std::string malformed = file("malformed.json", "{\"format\": \"glissade-plan-2\", ");
   const std::string notPlan = file("not_plan.json", "{\"format\": \"something else\"}");
   json plan = readJson(plan_);
   plan.at("q").at(3).erase(0);

@@ -14,7 +14,7 @@
 #include "glissade/io/input_error.hpp"
 #include "glissade/model/robot_loader.hpp"
 #include "glissade/model/state.hpp"
-#include "glissade/ocp/initial_guess.hpp"
+#include "glissade/problem/initial_guess.hpp"
 #include "glissade/sim/mujoco_plant.hpp"
 #include "glissade/sim/stepper_plant.hpp"
 #include "glissade/sim/tracking.hpp"
@@ -51,7 +51,7 @@ Plan stepperPlan(const Model& model, int knots, double dt = 0.01) {
   const Stepper stepper(model, options);
   const Eigen::VectorXd x0 = restState(model);
   std::vector<Eigen::VectorXd> controls =
-      standingGuess(model, x0, InitialGuess::GravityCompensation, knots, options.saturateInputs).us;
+      standingGuess(model, x0, InitialGuess::GravityCompensation, knots, options.saturateInputs, *options.contact.ground).us;
   for (int n = 0; n < knots; ++n) controls[n][2] += 3.0 * std::sin(2.0 * kPi * n * dt / 0.3);
   return rolloutPlan(stepper, x0, controls);
 }
@@ -257,7 +257,7 @@ TEST(TrackingController, FeedForwardPlusPdClippedAtTheEffortLimits) {
 
 TEST(MujocoPlant, ResetRoundTripsTheState) {
   const Model& model = anymal();
-  MujocoPlant plant(model, 0.7, 0.0025);
+  MujocoPlant plant(model, ContactOptions{}, 0.0025);
   EXPECT_DOUBLE_EQ(plant.timestep(), 0.00025);
   std::mt19937 rng(3);
   std::normal_distribution<double> normal;
@@ -277,7 +277,7 @@ TEST(MujocoPlant, QuadrupedStandsWithPdOnTheNominalPose) {
   const Model& model = anymal();
   const int nu = model.nu();
   const double rate = 400.0;
-  MujocoPlant plant(model, 0.7, 1.0 / rate);
+  MujocoPlant plant(model, ContactOptions{}, 1.0 / rate);
   const TrackingController controller(model, TrackingGains::uniform(nu));
   const JointReference r{model.qNominal().tail(nu), Eigen::VectorXd::Zero(nu), Eigen::VectorXd::Zero(nu)};
   Eigen::VectorXd command(nu), applied(nu);
@@ -298,9 +298,9 @@ TEST(MujocoPlant, QuadrupedStandsWithPdOnTheNominalPose) {
   EXPECT_GT(lowest, nominal - 0.02) << "the PD sags the base by less than 2 cm";
   EXPECT_LT(maxTilt, 1.0);
   EXPECT_LT(maxPenetration, 1e-4) << "close to hard contact";
-  EXPECT_NEAR(plant.footForces().row(2).sum(), weight, 1e-3 * weight) << "the feet carry the weight";
-  for (int f = 0; f < model.nfeet(); ++f)
-    EXPECT_LE(plant.footForces().col(f).head<2>().norm(), 0.7 * plant.footForces()(2, f)) << "in the friction cone";
+  EXPECT_NEAR(plant.contactForces().row(2).sum(), weight, 1e-3 * weight) << "the feet carry the weight";
+  for (int f = 0; f < model.ncontacts(); ++f)
+    EXPECT_LE(plant.contactForces().col(f).head<2>().norm(), 0.7 * plant.contactForces()(2, f)) << "in the friction cone";
   EXPECT_LT(plant.state().tail(model.nv()).norm(), 1e-3) << "at rest";
 }
 
@@ -310,7 +310,7 @@ TEST(StepperPlant, StepsAtItsDtWithoutSaturation) {
   EXPECT_EQ(plant.controlPeriod(), 0.01);
   plant.reset(restState(model));
   ASSERT_TRUE(plant.advance(Eigen::VectorXd::Zero(model.nu())));
-  EXPECT_GT(plant.footForces().row(2).sum(), 0.0);
+  EXPECT_GT(plant.contactForces().row(2).sum(), 0.0);
   EXPECT_THROW(StepperPlant(model, 0.0, ContactOptions{}), std::invalid_argument);
 }
 
@@ -334,12 +334,12 @@ TEST(Tracking, InternalReplayReproducesAStepperPlan) {
     }
     for (int n = 0; n < plan.knots(); ++n) {
       EXPECT_EQ(r.executed.u[n], plan.u[n]) << "step " << n;
-      EXPECT_LT((r.executed.footForces[n] - plan.footForces[n]).cwiseAbs().maxCoeff(), 1e-9) << "step " << n;
+      EXPECT_LT((r.executed.contactForces[n] - plan.contactForces[n]).cwiseAbs().maxCoeff(), 1e-9) << "step " << n;
       EXPECT_EQ(r.executed.gaps[n], plan.gaps[n]) << "step " << n;
     }
     EXPECT_EQ(r.joints.max, 0.0);
     EXPECT_NEAR(*r.task.relativeError, 0.0, 1e-12);
-    for (const FootForceReport& f : r.feet) EXPECT_LT(f.rmsError, 1e-9) << f.foot;
+    for (const ContactForceReport& f : r.contacts) EXPECT_LT(f.rmsError, 1e-9) << f.contact;
   }
 }
 
@@ -358,7 +358,7 @@ TEST(Tracking, MujocoLoopsReplayBackToBack) {
   ASSERT_EQ(r.executed.knots(), 90);
   ASSERT_EQ(r.task.loops.size(), 3u);
   EXPECT_EQ(r.joints.samples, model.nu() * (90 * 4 + 1));
-  EXPECT_EQ(r.executed.footPositions.size(), 91u);
+  EXPECT_EQ(r.executed.contactPositions.size(), 91u);
   EXPECT_EQ(r.executed.modes.size(), 90u);
   EXPECT_LT(r.task.executedTotal.displacement.head<2>().norm(), 0.05);
   EXPECT_LT(r.joints.median, 0.02) << "the references jump at the loop boundaries, the rest is tracked";

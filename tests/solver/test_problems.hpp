@@ -2,7 +2,7 @@
 // Problems for the solver tests and a finite-difference check of a problem's linearization.
 #include <Eigen/Geometry>
 
-#include "glissade/solver/shooting_problem.hpp"
+#include "glissade/problem/shooting_problem.hpp"
 
 namespace glissade::testing {
 

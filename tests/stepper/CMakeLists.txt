@@ -4,6 +4,6 @@ target_link_libraries(glissade_stepper_fixture PUBLIC glissade_stepper glissade_
 target_compile_definitions(glissade_stepper_fixture PRIVATE GLISSADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 glissade_add_test(NAME test_step_derivatives SOURCES test_step_derivatives.cpp
-  LIBS glissade_stepper glissade_numerics glissade_stepper_fixture)
+  LIBS glissade_problem glissade_stepper_fixture)
 glissade_add_test(NAME test_physics SOURCES test_physics.cpp
   LIBS glissade_stepper glissade_stepper_fixture LABELS acceptance)

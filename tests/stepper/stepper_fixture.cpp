@@ -1,11 +1,31 @@
 #include "stepper_fixture.hpp"
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
 #include "glissade/model/robot_loader.hpp"
 
 namespace glissade::testing {
 
 Model shippedRobot(const std::string& name) {
   return loadRobot(std::string(GLISSADE_SOURCE_DIR) + "/models/" + name + "/" + name + ".yaml");
+}
+
+Model anymalWithKnees() {
+  const std::string source = std::string(GLISSADE_SOURCE_DIR) + "/models/anymal/";
+  std::ifstream in(source + "anymal.yaml");
+  std::stringstream yaml;
+  yaml << in.rdbuf();
+  std::string text = yaml.str();
+  const std::string urdf = "urdf: anymal.urdf";
+  text.replace(text.find(urdf), urdf.size(), "urdf: " + source + "anymal.urdf");
+  text += "contacts:\n";
+  for (const char* leg : {"LF", "LH", "RF", "RH"})
+    text += std::string("  - {name: ") + leg + "_KNEE, link: " + leg + "_SHANK, radius: 0.04}\n";
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "glissade_anymal_knees.yaml";
+  std::ofstream(file) << text;
+  return loadRobot(file.string());
 }
 
 Model box(double mass, double side, const Vec3& gravity) {
@@ -19,7 +39,7 @@ Model box(double mass, double side, const Vec3& gravity) {
   const double h = 0.5 * side;
   int k = 0;
   for (double sx : {-1.0, 1.0})
-    for (double sy : {-1.0, 1.0}) spec.feet.push_back({"corner" + std::to_string(k++), 0, Vec3(sx * h, sy * h, -h), 0.0});
+    for (double sy : {-1.0, 1.0}) spec.contacts.push_back({"corner" + std::to_string(k++), 0, Vec3(sx * h, sy * h, -h), 0.0});
   spec.effortLimit.resize(0);
   spec.velocityLimit.resize(0);
   spec.positionLower.resize(0);

@@ -10,6 +10,10 @@ namespace glissade::testing {
 /// models/<name>/<name>.yaml of the source tree.
 Model shippedRobot(const std::string& name);
 
+/// The quadruped with four more contact points, spheres of 4 cm on its shanks (LF_KNEE, LH_KNEE,
+/// RF_KNEE, RH_KNEE, listed after the feet), from a robot YAML written to the temporary directory.
+Model anymalWithKnees();
+
 /// A rigid box of `mass` [kg] and side `side` [m] with point contacts (radius 0) at its four lower
 /// corners, no joints; gravity `gravity` (tilt it to emulate an inclined plane).
 Model box(double mass, double side, const Vec3& gravity = Vec3(0.0, 0.0, -9.81));

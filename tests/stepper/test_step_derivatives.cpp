@@ -1,13 +1,18 @@
 // The exact step derivatives A = df/dx, B = df/du against central finite differences of the whole
 // step on the state manifold, in every contact regime; each case asserts the regime of every foot
-// (and its distance from the regime boundaries) before comparing.
+// (and its distance from the regime boundaries) before comparing. On flat ground and on a curved
+// ground (the dome of tests/support), where the contact frames depend on the contact positions.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <memory>
 #include <vector>
 
 #include "allocation_counter.hpp"
+#include "dome_ground.hpp"
 #include "glissade/numerics/finite_differences.hpp"
+#include "glissade/problem/initial_guess.hpp"
 #include "glissade/stepper/stepper.hpp"
 #include "stepper_fixture.hpp"
 
@@ -32,24 +37,27 @@ StepperOptions preciseOptions(FrictionModel friction) {
   return options;
 }
 
-void checkDerivatives(const Model& model, const RegimeCase& rc, FrictionModel friction = FrictionModel::Relaxed) {
-  const Stepper stepper(model, preciseOptions(friction));
+void checkDerivatives(const Model& model, const RegimeCase& rc, FrictionModel friction = FrictionModel::Relaxed,
+                      std::shared_ptr<const Ground> ground = nullptr) {
+  StepperOptions options = preciseOptions(friction);
+  if (ground) options.contact.ground = std::move(ground);
+  const Stepper stepper(model, options);
   StepperData data = stepper.createData();
   const int nx = stepper.nx(), ndx = stepper.ndx(), nu = stepper.nu();
   Eigen::VectorXd xNext(nx);
   Eigen::MatrixXd A(ndx, ndx), B(ndx, nu);
   ASSERT_EQ(stepper.stepDerivatives(data, rc.x, rc.u, xNext, A, B), StepStatus::Ok) << rc.name;
-  ASSERT_EQ(static_cast<int>(rc.expected.size()), model.nfeet());
-  for (int i = 0; i < model.nfeet(); ++i) {
+  ASSERT_EQ(static_cast<int>(rc.expected.size()), model.ncontacts());
+  for (int i = 0; i < model.ncontacts(); ++i) {
     EXPECT_EQ(data.contacts[i].regime.regime, rc.expected[i])
-        << rc.name << " (" << toString(friction) << "): foot " << model.feet()[i].name << " is "
+        << rc.name << " (" << toString(friction) << "): foot " << model.contacts()[i].name << " is "
         << toString(data.contacts[i].regime.regime);
     EXPECT_GT(data.contacts[i].regime.margin, kMargin) << rc.name << ": foot " << i << " too close to a boundary";
     if (rc.airborne) {
       EXPECT_GT(data.contacts[i].gap, 0.0) << rc.name;
     }
     if (rc.expected[i] == ContactRegime::Slide) {  // the sliding law of the model: y_n = mu ||y_t|| or 0
-      const Vec3& y = data.contacts[i].velocity;
+      const Vec3 y = data.y.segment<3>(3 * i);  // in the contact frame
       const double normal = friction == FrictionModel::Coulomb ? 0.0 : stepper.options().contact.mu * y.head<2>().norm();
       EXPECT_NEAR(y[2], normal, 1e-9) << rc.name << " (" << toString(friction) << "): foot " << i;
     }
@@ -200,6 +208,80 @@ TEST(StepDerivatives, StepAndDerivativesDoNotAllocate) {
 TEST(StepDerivatives, QuadrupedInEveryRegimeCoulomb) {
   const Model model = testing::shippedRobot("anymal");
   for (const RegimeCase& c : quadrupedCases(model)) checkDerivatives(model, c, FrictionModel::Coulomb);
+}
+
+// The quadruped on a dome of radius 2 m under its base: the feet's normals tilt outwards by about
+// 10 degrees and move with the feet, so every frame-derivative term of the step is exercised.
+std::vector<RegimeCase> domeCases(const Model& model, const Ground& dome) {
+  using R = ContactRegime;
+  const int nq = model.nq();
+  const Eigen::VectorXd none = Eigen::VectorXd::Zero(model.nu());
+  // Lower the standing robot until its feet are 1 mm into the dome (all four alike by symmetry).
+  const Stepper probe(model, StepperOptions{});
+  StepperData data = probe.createData();
+  Eigen::VectorXd x = testing::standingState(model, 0.0), next(probe.nx());
+  StepperOptions options;
+  options.contact.ground = std::shared_ptr<const Ground>(&dome, [](const Ground*) {});
+  const Stepper onDome(model, options);
+  onDome.step(data, x, none, next);
+  double lowest = 1e9;
+  for (const ContactState& c : data.contacts) lowest = std::min(lowest, c.gap);
+  const Eigen::VectorXd pressed = testing::standingState(model, -lowest + kPressed);
+  std::vector<RegimeCase> cases;
+  RegimeCase air{"anymal above a dome", "anymal", testing::standingState(model, -lowest + 0.2), none,
+                 {R::Separated, R::Separated, R::Separated, R::Separated}, true};
+  air.x[nq + 2] = 1.0;
+  cases.push_back(air);
+  cases.push_back({"anymal sticking on a dome", "anymal", pressed, joints(model, 5.0, 0.0),
+                   {R::Stick, R::Stick, R::Stick, R::Stick}});
+  // Spinning about the dome's axis: every foot slides along the dome at its height.
+  RegimeCase slide{"anymal sliding on a dome", "anymal", pressed, none, {R::Slide, R::Slide, R::Slide, R::Slide}};
+  slide.x[nq + 5] = 3.0;
+  cases.push_back(slide);
+  return cases;
+}
+
+TEST(StepDerivatives, QuadrupedOnACurvedGroundInEveryRegime) {
+  const Model model = testing::shippedRobot("anymal");
+  const Vec3 base = model.qNominal().head<3>();
+  const auto dome = std::make_shared<const testing::DomeGround>(Vec3(base.x(), base.y(), -2.0), 2.0);
+  for (const FrictionModel friction : {FrictionModel::Relaxed, FrictionModel::Coulomb})
+    for (const RegimeCase& c : domeCases(model, *dome)) checkDerivatives(model, c, friction, dome);
+  // The frame-derivative terms allocate nothing either.
+  StepperOptions options;
+  options.contact.ground = dome;
+  const Stepper stepper(model, options);
+  StepperData data = stepper.createData();
+  const RegimeCase sliding = domeCases(model, *dome)[2];
+  Eigen::VectorXd xNext(stepper.nx());
+  Eigen::MatrixXd A(stepper.ndx(), stepper.ndx()), B(stepper.ndx(), stepper.nu());
+  stepper.stepDerivatives(data, sliding.x, sliding.u, xNext, A, B);
+  testing::AllocationCounter counter;
+  stepper.stepDerivatives(data, sliding.x, sliding.u, xNext, A, B);
+  EXPECT_EQ(counter.count(), 0u);
+}
+
+// Contact points on any link: the quadruped with spheres on its shanks, eight contacts in the
+// step. In the air moving up, all eight separate; drifting sideways on its feet, the feet slide
+// and so do the knees in the air (every contact is always active: a contact a few centimetres
+// up that moves along the ground takes a tiny impulse through the correction (2)). The standing
+// guess puts no load on a contact in the air.
+TEST(StepDerivatives, QuadrupedWithKneeContacts) {
+  using R = ContactRegime;
+  const Model model = testing::anymalWithKnees();
+  ASSERT_EQ(model.ncontacts(), 8);
+  EXPECT_EQ(model.contact(4).name, "LF_KNEE");
+  const Eigen::VectorXd none = Eigen::VectorXd::Zero(model.nu());
+  RegimeCase air{"anymal with knees in the air", "anymal", testing::standingState(model, 0.3), none,
+                 std::vector<R>(8, R::Separated), true};
+  air.x[model.nq() + 2] = 1.0;
+  RegimeCase sliding{"anymal with knees sliding", "anymal", testing::standingState(model, kPressed), none,
+                     std::vector<R>(8, R::Slide)};
+  sliding.x[model.nq() + 1] = 2.0;
+  for (const RegimeCase& c : {air, sliding}) checkDerivatives(model, c);
+  const Model feet = testing::shippedRobot("anymal");
+  const Eigen::VectorXd q = model.qNominal();
+  EXPECT_LT((gravityCompensation(model, q, FlatGround(0.0)) - gravityCompensation(feet, q, FlatGround(0.0))).norm(), 1e-12);
 }
 
 TEST(StepDerivatives, HopperInEveryRegimeCoulomb) {

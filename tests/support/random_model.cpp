@@ -47,12 +47,12 @@ Model randomModel(std::mt19937& rng, const RandomModelOptions& options) {
   spec.qNominal[6] = 1.0;
   const int nf = std::uniform_int_distribution<int>(1, options.maxFeet)(rng);
   for (int f = 0; f < nf; ++f) {
-    FootSpec foot;
+    ContactPoint foot;
     foot.name = "foot" + std::to_string(f);
     foot.body = std::uniform_int_distribution<int>(0, nb - 1)(rng);
     foot.offset = Vec3(offset(rng), offset(rng), offset(rng));
     foot.radius = 0.02 + 0.03 * unit(rng);
-    spec.feet.push_back(foot);
+    spec.contacts.push_back(foot);
   }
   return Model::build(std::move(spec));
 }

@@ -2,8 +2,8 @@
 // Contact model of Algorithm 1: the terms that turn the Delassus problem into the always-active
 // contact problem (1) of the paper (section II-A).
 //
-// Every foot is a contact, always (the QP keeps its size and the impulses stay continuous in the
-// state). For contact i with signed gap d_i [m] (foot sphere to the ground plane z = groundHeight,
+// Every contact point is a contact, always (the QP keeps its size and the impulses stay continuous in the
+// state). For contact i with signed gap d_i [m] (contact sphere to the ground, ground.hpp,
 // negative = penetration) and time step dt [s]:
 //
 //   complementarity correction, eq. (2):  G~_nn,i = G_nn,i + exp(c1 tanh(c2 d_i)) / c3      [1/kg]
@@ -13,14 +13,18 @@
 // c3 carries the unit kg, so the correction is 1/kg. With the paper's coefficients the correction
 // is 0.1 /kg at d = 0, e^8/10 ~ 298 /kg for d >> 0 (the normal impulse vanishes: a foot in the
 // air) and e^-8/10 ~ 3.4e-5 /kg under penetration (rigid contact).
-// The normal of each contact is row 3i + 2 (order t1, t2, n = world x, y, z on flat ground).
+// The normal of each contact is row 3i + 2 (order t1, t2, n of its contact frame, ground.hpp).
 //
 // Each term comes with its derivative with respect to d, for the exact step derivatives
 // (NOTES-derivatives: C'(d) and d delta / dd). Drift compensation has a kink at d = 0; its
 // derivative there is taken from the side d >= 0 (zero), the same side as the value.
+#include <memory>
+
 #include <Eigen/Core>
 
 #include "glissade/contact/cone_qp.hpp"
+#include "glissade/contact/flat_ground.hpp"
+#include "glissade/contact/ground.hpp"
 
 namespace glissade {
 
@@ -30,7 +34,8 @@ struct ContactOptions {
   double c2 = 20.0;      ///< correction gap sharpness [1/m], finite and >= 0
   double c3 = 10.0;      ///< correction denominator [kg], finite and > 0
   bool driftCompensation = true;  ///< add d/dt to c_n of penetrating contacts (off in MPC, II-E)
-  double groundHeight = 0.0;      ///< height h of the flat ground z = h [m], finite
+  /// The ground every contact acts against (ground.hpp), never null; shared, immutable.
+  std::shared_ptr<const Ground> ground = std::make_shared<const FlatGround>(0.0);
   /// Relaxed: the paper's convex problem (1) (a sliding foot gets y_n = mu ||y_t|| > 0).
   /// Coulomb: exact Coulomb friction (sliding with y_n = 0, maximum dissipation), cone_qp.hpp.
   FrictionModel friction = FrictionModel::Relaxed;
@@ -53,10 +58,6 @@ ValueAndDerivative complementarityCorrection(double gap, const ContactOptions& o
 
 /// d / dt if drift compensation is on and d < 0, else 0 [m/s]; derivative [1/s]. dt > 0 [s].
 ValueAndDerivative driftCompensation(double gap, double dt, const ContactOptions& options);
-
-/// Signed gap [m] of a foot sphere of radius r [m] whose centre is at height z [m]:
-/// z - r - groundHeight (d gap / d z = 1).
-double groundGap(double centreHeight, double radius, const ContactOptions& options);
 
 /// Adds the correction (2) to the normal diagonal entries of G (3nc x 3nc) and, if enabled, the
 /// drift compensation to the normal rows of c (3nc), for gaps d (nc) and time step dt [s].

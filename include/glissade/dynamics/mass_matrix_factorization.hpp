@@ -28,14 +28,16 @@ void solveL(const Model& model, const Data& data, Eigen::Ref<Eigen::VectorXd> b)
 
 /// The same halves applied to every row of B (nv columns), in place: B <- B L^-1 (each row r
 /// becomes (L^-T r^T)^T) and B <- B L^-T. Column operations: contiguous for column-major B.
-/// With B = J (foot Jacobian): J M^-1 J^T = (J L^-1) D^-1 (J L^-1)^T.
+/// With B = J (contact Jacobian): J M^-1 J^T = (J L^-1) D^-1 (J L^-1)^T.
 void solveLTransposeRows(const Model& model, const Data& data, Eigen::Ref<Eigen::MatrixXd> B);
 void solveLRows(const Model& model, const Data& data, Eigen::Ref<Eigen::MatrixXd> B);
 
-/// The Delassus matrix of the feet G = J M^-1 J^T (3 nf x 3 nf, exactly symmetric) [1/kg] and
-/// JL = J L^-1 (3 nf x nv), for the foot Jacobian J (footKinematics) and the factorization. The
-/// rows of foot f are non-zero only on the support of its body, and L^-1 keeps that: each block
-/// G_fg costs 9 multiply-adds per DoF supporting both feet.
-void delassusMatrix(const Model& model, const Data& data, Eigen::Ref<Eigen::MatrixXd> JL, Eigen::Ref<Eigen::MatrixXd> G);
+/// The Delassus matrix of the contact points G = J M^-1 J^T (3 nc x 3 nc, exactly symmetric)
+/// [1/kg] and JL = J L^-1 (3 nc x nv), for a contact Jacobian J whose rows 3c..3c+2 are non-zero
+/// only on the support of contact c's body (the world Jacobian of contactKinematics, or its rows
+/// rotated into contact frames) and the factorization. L^-1 keeps that sparsity: each block G_fg
+/// costs 9 multiply-adds per DoF supporting both contacts.
+void delassusMatrix(const Model& model, const Data& data, const Eigen::Ref<const Eigen::MatrixXd>& J,
+                    Eigen::Ref<Eigen::MatrixXd> JL, Eigen::Ref<Eigen::MatrixXd> G);
 
 }  // namespace glissade

@@ -3,12 +3,12 @@
 //
 //   tau = M(q) a + h(q, v) - sum_f J_f(q)^T F_f                               [N, N m]
 //
-// with h the Coriolis, centrifugal and gravity terms, J_f the foot translational Jacobians
-// (footKinematics) and F_f (3 per foot, world frame, N) the force the ground exerts on foot f,
+// with h the Coriolis, centrifugal and gravity terms, J_f the contact translational Jacobians
+// (contactKinematics) and F_f (3 per contact point, world frame, N) the force the ground exerts on contact f,
 // applied at its sphere centre. The base rows of tau are the wrench the base "actuator" would
 // need, expressed in the base frame (zero for a physically consistent free-floating motion).
 //
-// Requires forwardKinematics(model, data, q); the overload with foot forces also footKinematics.
+// Requires forwardKinematics(model, data, q); the overload with contact forces also contactKinematics.
 // Writes data.tau, data.ov, data.oa, data.oh, data.of.
 #include <Eigen/Core>
 
@@ -21,7 +21,7 @@ void rnea(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd
           const Eigen::Ref<const Eigen::VectorXd>& a);
 
 void rnea(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& v,
-          const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>& footForces);
+          const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>& contactForces);
 
 /// h(q, v) = rnea(v, a = 0) into `out` (nv).
 void nonlinearEffects(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& v,

@@ -1,5 +1,5 @@
 #pragma once
-// Analytic derivatives of the RNEA with foot forces (Carpentier & Mansard, "Analytical
+// Analytic derivatives of the RNEA with contact forces (Carpentier & Mansard, "Analytical
 // derivatives of rigid body dynamics algorithms", RSS 2018, world-frame formulation).
 //
 //   tau(q, v, a, F) = M(q) a + h(q, v) - sum_f J_f(q)^T F_f          (see rnea.hpp)
@@ -7,11 +7,11 @@
 //   data.dtau_dq = d tau / d q   (nv x nv, q perturbed in the tangent space: q (+) dq)
 //   data.dtau_dv = d tau / d v   (nv x nv)
 //   data.M       = d tau / d a   (nv x nv)
-//   d tau / d F  = -J^T           (data.footJacobian, not copied)
+//   d tau / d F  = -J^T           (data.contactJacobian, not copied)
 //
 // Foot forces are world-frame vectors applied at the sphere centres: their directions do not
 // rotate with the body; only their points of application move. Requires forwardKinematics and
-// footKinematics at q. Also writes data.tau (same value as rnea) and data.oIc.
+// contactKinematics at q. Also writes data.tau (same value as rnea) and data.oIc.
 #include <Eigen/Core>
 
 #include "glissade/model/data.hpp"
@@ -24,6 +24,6 @@ void rneaDerivatives(const Model& model, Data& data, const Eigen::Ref<const Eige
 
 void rneaDerivatives(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& v,
                      const Eigen::Ref<const Eigen::VectorXd>& a,
-                     const Eigen::Ref<const Eigen::VectorXd>& footForces);
+                     const Eigen::Ref<const Eigen::VectorXd>& contactForces);
 
 }  // namespace glissade

@@ -5,15 +5,15 @@
 // summary.json: scenario, robot, status, converged, iterations, initial and final cost (and its
 // parts), wall time [s], mean iteration rate [Hz], per-iteration statistics (cost normalized by
 // the initial cost, step, regularization, expected and actual decrease, phase times), and the task
-// metrics of ocp/plan.hpp (base displacement and yaw, lift-offs per foot, clearance, slip
+// metrics of problem/plan.hpp (base displacement and yaw, lift-offs per contact, clearance, slip
 // distance, cone violation, penetration, flight, COM-COP deviation).
 #include <string>
 #include <vector>
 
 #include "glissade/io/scenario.hpp"
-#include "glissade/ocp/initial_guess.hpp"
-#include "glissade/ocp/locomotion_problem.hpp"
-#include "glissade/ocp/plan.hpp"
+#include "glissade/problem/initial_guess.hpp"
+#include "glissade/problem/stage_problem.hpp"
+#include "glissade/problem/plan.hpp"
 #include "glissade/solver/ilqr.hpp"
 
 namespace glissade {
@@ -39,8 +39,8 @@ struct OptimizationOutcome {
   PlanMetrics metrics;
 };
 
-/// The scenario's optimal control problem: its model, stepper options, costs and N knots.
-LocomotionProblem scenarioProblem(const Scenario& scenario);
+/// The scenario's optimal control problem: its model, stepper options, cost stacks and N knots.
+StageProblem scenarioProblem(const Scenario& scenario);
 /// The scenario's initial guess (initial_guess) from its initial state x0.
 StandingGuess scenarioGuess(const Scenario& scenario);
 /// The scenario's solver options with the overrides of `options` (maxIterations, threads).

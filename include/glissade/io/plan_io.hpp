@@ -1,27 +1,32 @@
 #pragma once
 // plan.json and trajectory.json: a Plan with what a reader needs to interpret it.
 //
-// Layout (format "glissade-plan-1"; every array is indexed by time step first):
-//   format, scenario, robot {name, file, mass, joints[nu], effort_limits[nu] [N m], feet[{name, radius, body}],
-//   bodies[{name, parent}]},
+// Layout (format "glissade-plan-2"; every array is indexed by time step first; nc contact points):
+//   format, scenario, robot {name, file, mass, joints[nu], effort_limits[nu] [N m],
+//   contacts[{name, radius, body}], bodies[{name, parent}]},
 //   dt [s], mu, knots N, time[N+1] [s],
-//   contact_model {c1, c2, c3 [kg], drift_compensation, ground_height [m], friction "relaxed" | "coulomb"}
+//   contact_model {c1, c2, c3 [kg], drift_compensation, friction "relaxed" | "coulomb"}
 //                                     the stepper's contact options (contact/contact_model.hpp)
+//   ground {type, planes[{point[3] [m], normal[3]}]}   the ground and its geometry (contact/ground.hpp)
 //   q[N+1][nq], v[N+1][nv]            (model/state.hpp conventions: quaternion x y z w, base twist in base frame)
 //   u[N][nu]                          applied joint torques after saturation [N m]
 //   control[N][nu]                    optimizer controls before saturation
 //   body_positions[N+1][nbodies][3]   body frame origins, world [m] (for drawing)
-//   foot_positions[N+1][nf][3]        sphere centres, world [m]
+//   contact_positions[N+1][nc][3]     sphere centres, world [m]
 //   com_positions[N+1][3]             centre of mass of the robot, world [m]
-//   foot_forces[N][nf][3]             ground force on the foot over the step, world [N]
-//   foot_velocities[N][nf][3]         contact-point velocity after the step [m/s] (x, y: slip velocity)
-//   gaps[N][nf]                       sphere-to-ground gap at the step's midpoint [m]
-//   contact[N][nf]                    "open" | "stick" | "slip"
-// Written atomically.
+//   contact_forces[N][nc][3]          ground force on the contact over the step, world [N]
+//   contact_velocities[N][nc][3]      contact-point velocity after the step, world [m/s]
+//   contact_normals[N][nc][3]         ground normal at the step's midpoint, world (normal and
+//                                     tangential parts of forces and velocities are taken with it)
+//   gaps[N][nc]                       sphere-to-ground gap at the step's midpoint [m]
+//   contact[N][nc]                    "open" | "stick" | "slip"
+// Written atomically. The reader also takes "glissade-plan-1" files of earlier versions (feet
+// instead of contacts: robot.feet, foot_positions, foot_forces, foot_velocities, a flat ground at
+// contact_model.ground_height).
 #include <string>
 
 #include "glissade/model/model.hpp"
-#include "glissade/ocp/plan.hpp"
+#include "glissade/problem/plan.hpp"
 
 namespace glissade {
 

@@ -8,7 +8,8 @@
 //   dt: 0.01                             # [s] > 0, default 0.01
 //   mu: 0.7                              # friction coefficient > 0, default 0.7
 //   contact:                             # optional: eq. (2) coefficients and drift compensation
-//     {c1: 8, c2: 20, c3: 10, drift_compensation: true, ground_height: 0.0,
+//     {c1: 8, c2: 20, c3: 10, drift_compensation: true,
+//      ground_height: 0.0,               # the flat ground z = h (contact/flat_ground.hpp) [m]
 //      friction: relaxed,                # relaxed (the paper's convex problem (1), default) or
 //                                        # coulomb (exact Coulomb friction, contact/cone_qp.hpp)
 //      solver: {tolerance: 1e-11, max_iterations: 50}}
@@ -17,7 +18,8 @@
 //     {base_position: [x, y, z], base_yaw: deg, joints: {name: rad},
 //      base_linear_velocity: [3] (base frame), base_angular_velocity: [3], joint_velocities: {name: rad/s}}
 //   initial_guess: gravity_compensation  # or zero (paper III-A)
-//   costs:
+//   costs:                             # cost terms by key (problem/cost_registry.hpp), in file order;
+//                                      # each term reports its value under its name
 //     regularization: WEIGHTS           # running (x - x_nom)^T Q (x - x_nom), x_nom = initial pose at rest
 //     input: w | {joint pattern: w}     # R (diagonal), on the controls before saturation
 //     goal:                             # final (x - x_goal)^T R_f (x - x_goal)
@@ -29,10 +31,17 @@
 //          joints: {joint: rad}, weight: w, joint_velocity_weight: w   # joint targets (weights on them)
 //          base_displacement: [3], base_yaw: deg, weights: WEIGHTS}     # and/or a base pose target
 //         x_ref is x_nom with the listed joints and base pose replaced.
-//     foot_heights:                     # time-activated w (z_foot - h)^2
-//       - {name: ..., foot: LF, height: m, weight: w, windows: [[t0, t1], ...]}
-//     joint_limits: {weight: w, margin: rad}     # optional penalties
+//     foot_heights:                     # time-activated w (z_c - h)^2 of a contact sphere's centre
+//       - {name: ..., contact: LF (or foot: LF), height: m, weight: w, windows: [[t0, t1], ...]}
+//     joint_limits: {weight: w, margin: rad}     # optional penalties (bounds activation)
 //     torque_limits: {weight: w, fraction: f}
+//     base_velocity:                    # commanded base twist in the heading frame (terms/base_velocity_term.hpp)
+//       - {name: walk, linear: [vx, vy, vz], angular: [wx, wy, wz], weights: {linear: [3], angular: [3]},
+//          windows: [[t0, t1], ...]}
+//     foot_clearance:                   # swing-foot clearance (terms/foot_clearance_term.hpp)
+//       {clearance: m, weight: w, contacts: [LF, ...], windows: [[t0, t1], ...]}
+//     Time windows are in absolute time (knot n at t0 + n dt; t0 = 0 offline, advanced by the MPC).
+//     Term names are unique within the running and within the terminal costs.
 //   solver: {max_iterations, threads, cost_tolerance, expected_decrease_tolerance,
 //            regularization_initial, regularization_min, regularization_max, line_search_trials}
 //   mpc:                                 # optional: receding-horizon settings (glissade mpc, mpc/mpc.hpp)
@@ -54,8 +63,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include "glissade/model/model.hpp"
-#include "glissade/ocp/cost_model.hpp"
-#include "glissade/ocp/initial_guess.hpp"
+#include "glissade/problem/cost_registry.hpp"
+#include "glissade/problem/initial_guess.hpp"
 #include "glissade/solver/ilqr.hpp"
 #include "glissade/stepper/stepper.hpp"
 
@@ -87,7 +96,7 @@ struct Scenario {
   StepperOptions stepper;
   Eigen::VectorXd x0;                  ///< initial state (nq + nv)
   InitialGuess initialGuess = InitialGuess::GravityCompensation;
-  CostModel costs;
+  ScenarioCosts costs;                 ///< running and terminal cost stacks
   SolverOptions solver;
   MpcSettings mpc;
 };
@@ -98,7 +107,10 @@ struct Scenario {
 using ScenarioOverride = std::pair<std::string, std::string>;
 
 /// Loads and validates a scenario; overrides are applied to the YAML before validation (missing
-/// intermediate mappings are created). Throws InputError.
+/// intermediate mappings are created). Cost entries are parsed by the types of `registry` (the
+/// built-in ones by default). Throws InputError.
 Scenario loadScenario(const std::string& path, const std::vector<ScenarioOverride>& overrides = {});
+Scenario loadScenario(const std::string& path, const std::vector<ScenarioOverride>& overrides,
+                      const CostTermRegistry& registry);
 
 }  // namespace glissade

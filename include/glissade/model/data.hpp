@@ -27,9 +27,9 @@ struct Data {
   Matrix6X J;              ///< 6 x nv world-frame motion subspace of every DoF
   std::vector<Mat6> oI;    ///< body spatial inertias
 
-  // --- feet (footKinematics) ---------------------------------------------------------------
-  Matrix3X footPosition;        ///< 3 x nfeet sphere centres in the world [m]
-  Eigen::MatrixXd footJacobian; ///< 3 nfeet x nv world-frame translational Jacobian of the centres
+  // --- contact points (contactKinematics) --------------------------------------------------
+  Matrix3X contactPosition;        ///< 3 x ncontacts sphere centres in the world [m]
+  Eigen::MatrixXd contactJacobian; ///< 3 ncontacts x nv world-frame translational Jacobian of the centres
 
   // --- dynamics (crba, rnea, factorization) ------------------------------------------------
   Eigen::MatrixXd M;        ///< nv x nv joint-space inertia matrix (full, symmetric)
@@ -50,14 +50,14 @@ struct Data {
   /// Composite Coriolis-like inertia variation Bc: its last three columns (the first three are
   /// zero, see rnea_derivatives.cpp).
   std::vector<Eigen::Matrix<double, 6, 3>> oBc;
-  /// Composite foot-force turning terms Cc (sums over the feet of each subtree, see
+  /// Composite contact-force turning terms Cc (sums over the contact points of each subtree, see
   /// rnea_derivatives.cpp) and Cc^T S per joint DoF (3 x nv, base columns unused).
   std::vector<Eigen::Matrix<double, 6, 3>> oCc;
   Matrix3X dCcJ;
   Eigen::MatrixXd dtau_dq;  ///< nv x nv
   Eigen::MatrixXd dtau_dv;  ///< nv x nv
-  Eigen::MatrixXd dFootVelocity_dq;  ///< 3 nfeet x nv: d(J v)/dq at fixed v
-  Eigen::MatrixXd dFootForce_dq;     ///< nv x nv: d(J^T f)/dq at fixed f
+  Eigen::MatrixXd dContactVelocity_dq;  ///< 3 ncontacts x nv: d(J v)/dq at fixed v
+  Eigen::MatrixXd dContactForce_dq;     ///< nv x nv: d(J^T f)/dq at fixed f
   Eigen::VectorXd scratch;           ///< nv
 };
 

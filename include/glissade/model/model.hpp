@@ -1,5 +1,6 @@
 #pragma once
-// The robot model: a kinematic tree with a floating base, 1-DoF joints and spherical feet.
+// The robot model: a kinematic tree with a floating base, 1-DoF joints and spherical contact
+// points (feet, knees, sole corners, hands: any number, on any body).
 //
 // Structure
 //  - Body 0 is the floating base (6 DoF). Every other body i has exactly one parent parent(i) < i
@@ -43,8 +44,10 @@ struct BodySpec {
   Inertia inertia;             ///< body inertia in the body frame
 };
 
-/// A contact point: a sphere of radius `radius` whose centre is at `offset` in the body frame.
-struct FootSpec {
+/// A contact point: a sphere of radius `radius` whose centre is at `offset` in the frame of body
+/// `body`. Every contact point takes part in the contact step (stepper/stepper.hpp) against the
+/// ground; its name is how scenarios, plans and reports refer to it.
+struct ContactPoint {
   std::string name;
   int body = 0;
   Vec3 offset = Vec3::Zero();
@@ -61,7 +64,7 @@ struct LockedJoint {
 struct ModelSpec {
   std::string name;
   std::vector<BodySpec> bodies;      ///< bodies[0] is the base; parents precede children
-  std::vector<FootSpec> feet;
+  std::vector<ContactPoint> contacts;  ///< names unique
   Eigen::VectorXd effortLimit;       ///< [N m] per joint (nu), > 0
   Eigen::VectorXd velocityLimit;     ///< [rad/s] per joint (nu), > 0
   Eigen::VectorXd positionLower;     ///< [rad] per joint (nu)
@@ -82,11 +85,12 @@ class Model {
   int nv() const { return nv_; }
   int nu() const { return nv_ - 6; }
   int nbodies() const { return static_cast<int>(bodies_.size()); }
-  int nfeet() const { return static_cast<int>(feet_.size()); }
+  int ncontacts() const { return static_cast<int>(contacts_.size()); }
 
   const std::vector<BodySpec>& bodies() const { return bodies_; }
   const BodySpec& body(int i) const { return bodies_[i]; }
-  const std::vector<FootSpec>& feet() const { return feet_; }
+  const std::vector<ContactPoint>& contacts() const { return contacts_; }
+  const ContactPoint& contact(int c) const { return contacts_[c]; }
   const Eigen::VectorXd& effortLimit() const { return effortLimit_; }
   const Eigen::VectorXd& velocityLimit() const { return velocityLimit_; }
   const Eigen::VectorXd& positionLower() const { return positionLower_; }
@@ -109,6 +113,8 @@ class Model {
   const std::vector<std::string>& jointNames() const { return jointNames_; }
   /// Index of a joint by name in [0, nu), or -1.
   int jointIndex(const std::string& name) const;
+  /// Index of a contact point by name, or -1.
+  int contactIndex(const std::string& name) const;
   /// Index of a body by link name, or -1.
   int bodyIndex(const std::string& name) const;
 
@@ -119,7 +125,7 @@ class Model {
   std::string name_;
   int nq_ = 0, nv_ = 0;
   std::vector<BodySpec> bodies_;
-  std::vector<FootSpec> feet_;
+  std::vector<ContactPoint> contacts_;
   Eigen::VectorXd effortLimit_, velocityLimit_, positionLower_, positionUpper_, qNominal_;
   std::vector<LockedJoint> locked_;
   Vec3 gravity_ = Vec3(0.0, 0.0, -9.81);

@@ -1,19 +1,24 @@
 #pragma once
 // Loading a robot: a robot YAML file that names a URDF and adds what URDF does not say (the
-// floating base, the feet, the standing pose, the actuator limits, locked joints).
+// floating base, the contact points, the standing pose, the actuator limits, locked joints).
 //
 // Robot YAML schema (every key is checked; an unknown or duplicated key is an error):
 //
 //   name: anymal                    # required, string: the model name
 //   urdf: anymal.urdf               # required, string: URDF path, relative to this YAML file
 //   base: base                      # required, string: the URDF root link; it gets the floating base
-//   feet:                           # required, non-empty list; each entry a mapping:
-//     - name: LF                    #   required, string, unique among the feet
+//   feet:                           # list of contact points (the feet); each entry a mapping:
+//     - name: LF                    #   required, string, unique among all contact points
 //       link: LF_FOOT               #   required, any URDF link (a link attached by fixed or locked
 //                                   #   joints is resolved to the moving body it belongs to)
 //       radius: 0.031               #   required, number >= 0 [m]: contact sphere radius
 //       offset: [0, 0, 0.02325]     #   optional, 3 numbers [m], default [0, 0, 0]: sphere centre
 //                                   #   in the frame of `link`
+//   contacts:                       # list of further contact points (knees, sole corners, hands,
+//     - {name: LF_KNEE, link: LF_SHANK, radius: 0.04}  # the base): the same entries as `feet`
+//                                   # At least one of feet / contacts must be a non-empty list.
+//                                   # Model::contacts() lists the feet first, then `contacts`,
+//                                   # each in file order.
 //   nominal:                        # required: the standing configuration
 //     base_position: [0, 0, 0.49]   #   required, 3 numbers [m]
 //     base_orientation: [0, 0, 0, 1]  # optional, quaternion x y z w (unit norm to 1e-6),

@@ -15,30 +15,31 @@
 //      after a failure the shifted previous policy is kept.
 //   The compute time of an update is the wall time (steady_clock) of the three steps.
 //
+// Absolute time: the problem's knot 0 is at its start time (ShootingProblem::startTime). initialize()
+// sets it to t0; every update advances it by the elapsed knots, t = t0 + (total knots) dt, so the
+// problem's time-windowed terms and schedules are evaluated in absolute time while the horizon
+// recedes (knot n of an update at time t_k lies at t_k + n dt).
+//
 // Control between updates, at time sigma >= 0 since the last update and measured state x:
 //   n = min(floor(sigma / dt), N - 1), a = sigma / dt - n,
 //   x_ref = xs[n] (+) a (xs[n+1] (-) xs[n])                 (the plan interpolated on the manifold)
 //   u     = us[n] + Ks[n] (x (-) x_ref)                     (the solver's feedback convention:
 //                                                            dx = difference(x_ref, x), x = x_ref (+) dx)
-//   tau   = clip(u_hat, -effortLimit, effortLimit),  u_hat = saturate(u) (7) when the problem
-//           saturates its inputs, else u                    (the tracking controller's clipping)
-// At sigma = 0 the measured state is the plan's first state, so tau = u_hat(us[0]).
+// u is the problem's control; what the plant applies (saturation, clipping) is the caller's
+// mapping (mpc/mpc_simulation.hpp). At sigma = 0 the measured state is the plan's first state, so
+// u = us[0].
 //
-// The problem must be the planning problem with drift compensation off (paper II-E; everything
-// else is the offline planning model); its costs are evaluated in
-// horizon time (knot n of every update is n dt after that update), so a receding horizon suits
-// time-invariant costs.
+// The controller works on any ShootingProblem with a time step (timeStep()). For the locomotion
+// stages the problem should be the planning problem with drift compensation off (paper II-E).
 //
-// Memory: everything is sized by the constructor; update(), torque() and plannedFootForces() do
-// not allocate (with a non-allocating problem, as LocomotionProblem).
+// Memory: everything is sized by the constructor; update() and control() do not allocate (with a
+// non-allocating problem, as StageProblem).
 #include <vector>
 
 #include <Eigen/Core>
 
-#include "glissade/model/spatial.hpp"
-#include "glissade/ocp/locomotion_problem.hpp"
+#include "glissade/problem/shooting_problem.hpp"
 #include "glissade/solver/ilqr.hpp"
-#include "glissade/stepper/stepper.hpp"
 
 namespace glissade {
 
@@ -64,40 +65,38 @@ struct MpcUpdate {
 
 class MpcController {
  public:
-  /// `problem` (which must outlive the controller) must have drift compensation off; throws
-  /// std::invalid_argument otherwise (and for invalid solver options).
-  MpcController(const LocomotionProblem& problem, const SolverOptions& solver);
+  /// `problem` must outlive the controller (its start time is the controller's to set). Throws
+  /// std::invalid_argument for invalid solver options.
+  MpcController(ShootingProblem& problem, const SolverOptions& solver);
   MpcController(const MpcController&) = delete;
   MpcController& operator=(const MpcController&) = delete;
 
-  /// The first plan: a full solve() from x0 and the guess (not an update). It becomes the policy
-  /// unless it failed. Returns the solver status.
-  SolverStatus initialize(const Eigen::Ref<const Eigen::VectorXd>& x0, const WarmStart& guess);
+  /// The first plan: a full solve() from x0 at absolute time t0 [s] and the guess (not an update).
+  /// It becomes the policy unless it failed. Returns the solver status.
+  SolverStatus initialize(const Eigen::Ref<const Eigen::VectorXd>& x0, const WarmStart& guess, double t0 = 0.0);
   /// One update from the measured state x after `elapsedKnots` >= 0 knots (steps 1-3 above).
   const MpcUpdate& update(const Eigen::Ref<const Eigen::VectorXd>& x, int elapsedKnots);
-  /// The torque tau (nu) at `sinceUpdate` [s] >= 0 after the last update for the measured state
-  /// x; returns true when clipping changed a torque. `control` receives u (before saturation).
-  bool torque(double sinceUpdate, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> control,
-              Eigen::Ref<Eigen::VectorXd> tau);
-  /// Ground force on each foot over the policy's first step [N], world frame (3 x nf): the step
-  /// (xs[0], us[0]) re-simulated with the problem's stepper (contact impulse / dt).
-  const Matrix3X& plannedFootForces();
+  /// The policy's control u (nu) at `sinceUpdate` [s] >= 0 after the last update for the
+  /// measured state x (above).
+  void control(double sinceUpdate, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> u);
 
   const MpcPolicy& policy() const { return policy_; }
   const MpcUpdate& lastUpdate() const { return last_; }
   const IlqrSolver& solver() const { return solver_; }
-  const LocomotionProblem& problem() const { return problem_; }
+  const ShootingProblem& problem() const { return problem_; }
+  /// Absolute time of the policy's knot 0 [s] (the time of the last update).
+  double time() const { return problem_.startTime(); }
 
  private:
   void adopt();
 
-  const LocomotionProblem& problem_;
+  ShootingProblem& problem_;
   IlqrSolver solver_;
   MpcPolicy policy_;
   MpcUpdate last_;
-  Eigen::VectorXd segment_, xRef_, dx_, uHat_, next_;  // torque() / plannedFootForces() scratch
-  StepperData stepperData_;
-  Matrix3X footForces_;
+  double startTime_ = 0.0;  // t0 of initialize()
+  long knots_ = 0;          // knots elapsed since then
+  Eigen::VectorXd segment_, xRef_, dx_;  // control() scratch
 };
 
 }  // namespace glissade

@@ -3,13 +3,17 @@
 // plant (sim/plant.hpp), with base disturbances, and how well it rejects them (docs/mpc.md).
 //
 // Set-up: the scenario's problem (io/optimization.hpp: scenarioProblem) with drift compensation
-// off; a full solve from the scenario's initial state x0 and initial guess gives the first policy
-// (not timed as an update). Costs with time-activated terms are rejected (the horizon recedes).
+// off; a full solve from the scenario's initial state x0 at time 0 and its initial guess gives the
+// first policy (not timed as an update). The costs' time windows are in absolute time: the
+// controller advances the problem's start time with every update (mpc/mpc.hpp), so a window
+// [1, 2) s acts on the knots of every update that fall in it.
 //
 // Loop, in simulated time; plant period T = 1 / plantRate, update period P (mpc settings):
 //   at t_k = k P, k = 0, 1, ...:  measure x = plant state; update(x, k > 0 ? P / dt : 0);
 //   then for the P / T plant ticks j: base force = sum of the disturbances active at t_k + j T
-//   (start <= t < start + duration), tau = torque(j T, x_measured), plant advance.
+//   (start <= t < start + duration), u = control(j T, x_measured), tau = clip(u_hat(u)) (the
+//   saturation (7) when the scenario saturates its inputs, then the tracking controller's
+//   clipping to the effort limits), plant advance.
 // The computation is not inserted as a delay: the new policy acts from t_k. Whether the loop
 // would keep up on this machine is judged from the compute times: realtime share = fraction of
 // updates whose compute time is <= P; it keeps up when that share is >= 95% (the bar).
@@ -18,8 +22,8 @@
 // update, and at once when the simulation breaks down.
 //
 // Executed trajectory (plan.json layout, dt = P): the states at the update times, per update the
-// mean applied torque (u), the mean control before saturation (control) and the plant's mean foot
-// forces; foot kinematics and contact modes as in tracking (addFootKinematics).
+// mean applied torque (u), the mean control before saturation (control) and the plant's mean
+// contact forces; contact kinematics and modes as in tracking (addContactKinematics).
 //
 // Recovery metrics, from the base position p at the update times (p0: the initial one):
 //   deviation(t) = |p(t) - p0|; peak = its maximum, at the peak time;
@@ -28,9 +32,9 @@
 //   overshoot = max after release of (-(p - p0) . e)+, e = the unit direction of the peak
 //     deviation (how far the base swings past the nominal position), also as a fraction of peak;
 //   drift = deviation at the end.
-// Foot contact: per foot, the longest run of consecutive updates with the normal force below
-// classification.openForceFraction of the body weight, executed (plant, mean over the update)
-// and planned (the policy's first step after the update).
+// Contact load: per contact point, the longest run of consecutive updates with the normal force
+// below classification.openForceFraction of the body weight, executed (plant, mean over the
+// update) and planned (the policy's first step after the update).
 #include <functional>
 #include <optional>
 #include <string>
@@ -38,7 +42,7 @@
 
 #include "glissade/io/scenario.hpp"
 #include "glissade/mpc/mpc.hpp"
-#include "glissade/ocp/plan.hpp"
+#include "glissade/problem/plan.hpp"
 #include "glissade/sim/mujoco_plant.hpp"
 #include "glissade/sim/tracking.hpp"
 #include "glissade/sim/tracking_metrics.hpp"
@@ -50,7 +54,8 @@ struct MpcUpdateRecord {
   int index = 0;
   double time = 0.0;                ///< t_k [s]
   MpcUpdate update;
-  Matrix3X plannedFootForces;       ///< 3 x nf [N], world: the policy's first step
+  Matrix3X plannedContactForces;    ///< 3 x nc [N], world: the policy's first step
+  Matrix3X plannedContactNormals;   ///< 3 x nc: the ground normals of that step
   Vec3 baseForce = Vec3::Zero();    ///< disturbance at t_k [N]
   double deviation = 0.0;           ///< |p(t_k) - p0| [m]
 };
@@ -84,8 +89,8 @@ struct ComputeReport {
   bool keptUp = false;              ///< realtimeShare >= 0.95
 };
 
-struct FootContactReport {
-  std::string foot;
+struct ContactLoadReport {
+  std::string contact;
   double minNormalForce = 0.0;      ///< executed [N]
   int longestUnloaded = 0;          ///< executed, consecutive updates
   int plannedLongestUnloaded = 0;   ///< planned, consecutive updates
@@ -109,13 +114,12 @@ struct MpcReport {
   Plan executed;
   RecoveryReport recovery;
   ComputeReport compute;
-  std::vector<FootContactReport> feet;
+  std::vector<ContactLoadReport> contacts;
 
   bool failed() const { return fell || diverged; }
 };
 
-/// Runs the loop above. Throws InputError for a scenario MPC cannot run (time-activated costs),
-/// std::invalid_argument for out-of-range options, std::runtime_error when the first solve fails,
+/// Runs the loop above. Throws std::invalid_argument for out-of-range options, std::runtime_error when the first solve fails,
 /// and MujocoLoadError when MuJoCo rejects the model.
 MpcReport runMpc(const Scenario& scenario, const MpcRunOptions& options = {});
 
@@ -128,9 +132,9 @@ int longestRun(const std::vector<bool>& flags);
 
 /// DIR/mpc.json: the executed trajectory in plan.json layout plus "mpc": per-update arrays (time,
 /// compute_ms, cost, status, adopted, step, line_search_trials, base_force, deviation,
-/// planned_foot_forces [nf][3]). DIR/plan.json: the first solve's plan (initialPlan), so that
+/// planned_contact_forces [nc][3]). DIR/plan.json: the first solve's plan (initialPlan), so that
 /// `glissade report DIR` shows it with the executed motion overlaid. DIR/summary.json: settings,
-/// recovery, compute-time quantiles, realtime share, foot contact, fall. All atomically;
+/// recovery, compute-time quantiles, realtime share, contact loads, fall. All atomically;
 /// InputError naming a file that cannot be written.
 void writeMpcOutputs(const std::string& directory, const Scenario& scenario, const MpcReport& report);
 std::string mpcSummaryToJson(const Scenario& scenario, const MpcReport& report);

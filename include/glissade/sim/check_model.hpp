@@ -7,11 +7,11 @@
 // coordinates before comparing (never by loosening the tolerance). With qvel = T v, T(q) =
 // blkdiag(R, I, I), MuJoCo's equations M_mj qacc + c_mj = tau_mj become glissade's through
 // qacc = T a + dT/dt v and tau = T^T tau_mj:
-//   mass matrix      M  = T^T M_mj T                       vs crba (dynamics/crba.hpp), mj_fullM
-//   bias forces      h  = T^T (c_mj + M_mj (dT/dt) v),      vs nonlinearEffects (dynamics/rnea.hpp),
-//                    (dT/dt) v = (R [w_B]x v_B, 0, 0)          c_mj = qfrc_bias (gravity included)
-//   foot positions   site_xpos of the foot sites            vs footKinematics
-//   foot Jacobians   J  = J_mj T, J_mj from mj_jacSite      vs footKinematics (3 nf x nv)
+//   mass matrix        M  = T^T M_mj T                     vs crba (dynamics/crba.hpp), mj_fullM
+//   bias forces        h  = T^T (c_mj + M_mj (dT/dt) v),    vs nonlinearEffects (dynamics/rnea.hpp),
+//                      (dT/dt) v = (R [w_B]x v_B, 0, 0)        c_mj = qfrc_bias (gravity included)
+//   contact positions  site_xpos of the contact sites       vs contactKinematics
+//   contact Jacobians  J = J_mj T, J_mj from mj_jacSite     vs contactKinematics (3 nc x nv)
 //
 // Relative error of a result A against MuJoCo's converted B:
 //   e = max_ij |A_ij - B_ij| / max(max_ij |B_ij|, 1)
@@ -32,13 +32,13 @@ struct CheckModelOptions {
   double tolerance = 1e-9;   ///< largest accepted relative error (definition above), >= 0
 };
 
-enum class CheckedQuantity { MassMatrix, BiasForces, FootPositions, FootJacobians };
+enum class CheckedQuantity { MassMatrix, BiasForces, ContactPositions, ContactJacobians };
 inline constexpr int kCheckedQuantityCount = 4;
 
-/// Identifier of a quantity in reports: "mass_matrix", "bias_forces", "foot_positions",
-/// "foot_jacobians".
+/// Identifier of a quantity in reports: "mass_matrix", "bias_forces", "contact_positions",
+/// "contact_jacobians".
 std::string_view checkedQuantityKey(CheckedQuantity quantity);
-/// Human-readable label: "mass matrix", "bias forces", "foot positions", "foot Jacobians".
+/// Human-readable label: "mass matrix", "bias forces", "contact positions", "contact Jacobians".
 std::string_view checkedQuantityLabel(CheckedQuantity quantity);
 
 struct WorstError {
@@ -63,7 +63,7 @@ CheckModelReport checkModel(const Model& model, const CheckModelOptions& options
 
 /// Compares `model` with an arbitrary MuJoCo model of the same structure: a free joint first,
 /// then one hinge/slide joint named like each of `model`'s joints at qpos address 7 + j and dof
-/// address 6 + j, and one site named like each foot. Throws std::invalid_argument when the
+/// address 6 + j, and one site named like each contact point. Throws std::invalid_argument when the
 /// structure differs (the message names the first mismatch) or an option is out of range.
 /// Uses (and overwrites) mujoco.data().
 CheckModelReport compareWithMujoco(const Model& model, MujocoModel& mujoco, const CheckModelOptions& options = {});

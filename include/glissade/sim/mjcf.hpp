@@ -18,26 +18,29 @@
 //    fullinertia: MuJoCo 2.2.2's compiler diagonalizes that only to ~1e-7 relative (its Jacobi
 //    iteration stops at rotations below ~1e-6 rad); our own eigendecomposition keeps MuJoCo's
 //    inertia equal to ours to round-off (tests/sim/test_mjcf.cpp compares them to 1e-13).
-//  - Every foot is a site (for positions / Jacobians) and a sphere geom of the foot radius at the
-//    foot offset, both named like the foot. The foot spheres are the only colliding geoms: feet
-//    have contype 1 / conaffinity 0, the ground contype 0 / conaffinity 1, so feet touch the ground
-//    but not each other; links carry no geometry at all. MuJoCo requires positive sizes, so a
-//    point foot (radius 0) gets a sphere of kMinimumFootRadius.
+//  - Every contact point (Model::contacts) is a site (for positions / Jacobians) and a sphere geom
+//    of its radius at its offset, both named like the contact point. These spheres are the only
+//    colliding geoms of the robot: they have contype 1 / conaffinity 0, the ground contype 0 /
+//    conaffinity 1, so they touch the ground but not each other; links carry no geometry at all.
+//    MuJoCo requires positive sizes, so a point contact (radius 0) gets a sphere of
+//    kMinimumFootRadius.
+//  - The ground: one plane geom per plane of MjcfOptions::ground (contact/ground.hpp geometry),
+//    named "ground" (then "ground_1", ...), through its point with its normal as z axis.
 //  - One motor actuator (gear 1, no control range) per joint, named like it, in glissade's joint
 //    order: MuJoCo's ctrl is glissade's u.
 //  - Gravity is the model's. Every number is written in its shortest form that reads back as
 //    exactly the same double.
-#include <optional>
 #include <string>
 
+#include "glissade/contact/ground.hpp"
 #include "glissade/model/model.hpp"
 
 namespace glissade {
 
-/// Radius given to the MuJoCo sphere (and site) of a point foot [m]: MuJoCo sizes must be > 0.
+/// Radius given to the MuJoCo sphere (and site) of a point contact [m]: MuJoCo sizes must be > 0.
 inline constexpr double kMinimumFootRadius = 1e-6;
 
-/// MuJoCo's soft-constraint parameters of the foot-ground contact (MJCF solref / solimp).
+/// MuJoCo's soft-constraint parameters of the contact-ground contacts (MJCF solref / solimp).
 ///
 /// MuJoCo resolves a contact as a spring-damper acting on the constraint violation, mixed with the
 /// hard solution by the impedance d in (0, 1). The defaults approach hard contact as far as
@@ -58,11 +61,11 @@ struct ContactSoftness {
   double impedancePower = 2.0;     ///< solimp[4] [-], >= 1
 };
 
-/// Physics options of the generated document (MJCF <option> and the ground / foot geoms).
+/// Physics options of the generated document (MJCF <option> and the ground / contact geoms).
 struct MjcfOptions {
   double timestep = 0.001;          ///< [s], > 0
-  double friction = 0.7;            ///< Coulomb coefficient mu of foot-ground contacts [-], >= 0
-  std::optional<double> groundHeight;  ///< height of a horizontal ground plane [m]; none: no ground
+  double friction = 0.7;            ///< Coulomb coefficient mu of the contact-ground contacts [-], >= 0
+  GroundGeometry ground;            ///< the ground's primitives (finite, unit normals); empty: no ground
   bool ellipticCones = true;        ///< cone="elliptic" (exact Coulomb cone) or "pyramidal"
   ContactSoftness contact;
   int solverIterations = 100;       ///< main constraint solver iterations, >= 1

@@ -30,12 +30,12 @@ class Plant {
   /// Sets the external force on the base (world frame [N], at the base body's COM), held until changed.
   virtual void setBaseForce(const Vec3& force) = 0;
   /// Applies `tau` (nu) for one control period. Returns false when the simulation broke down
-  /// (non-finite or diverging state); state() and footForces() are then meaningless.
+  /// (non-finite or diverging state); state() and contactForces() are then meaningless.
   virtual bool advance(const Eigen::Ref<const Eigen::VectorXd>& tau) = 0;
   /// The current state x = (q, v).
   virtual const Eigen::VectorXd& state() const = 0;
-  /// Ground force on each foot averaged over the last control period, world frame [N] (3 x nf).
-  virtual const Matrix3X& footForces() const = 0;
+  /// Ground force on each contact point averaged over the last control period, world frame [N] (3 x nc).
+  virtual const Matrix3X& contactForces() const = 0;
 };
 
 }  // namespace glissade

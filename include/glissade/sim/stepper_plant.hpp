@@ -4,7 +4,7 @@
 // and the plan's torques it reproduces the plan (the check of `glissade track --engine internal`).
 //
 // Input saturation (7) is off: a plant applies the torques it is given, and a plan's `u` are the
-// already saturated torques. Foot forces are the step's contact impulses divided by dt.
+// already saturated torques. Contact forces are the step's contact impulses divided by dt.
 // The base force (plant.hpp) enters the step as the external generalized force of stepper.hpp,
 // computed from the state at the start of the step.
 #include "glissade/model/model.hpp"
@@ -24,7 +24,7 @@ class StepperPlant final : public Plant {
   void setBaseForce(const Vec3& force) override { baseForce_ = force; }
   bool advance(const Eigen::Ref<const Eigen::VectorXd>& tau) override;
   const Eigen::VectorXd& state() const override { return x_; }
-  const Matrix3X& footForces() const override { return footForces_; }
+  const Matrix3X& contactForces() const override { return contactForces_; }
 
  private:
   Stepper stepper_;
@@ -32,7 +32,7 @@ class StepperPlant final : public Plant {
   Eigen::VectorXd x_, next_;
   Vec3 baseForce_ = Vec3::Zero();  ///< world frame [N]
   Eigen::VectorXd externalForce_;  ///< nv: its generalized force
-  Matrix3X footForces_;
+  Matrix3X contactForces_;
 };
 
 }  // namespace glissade

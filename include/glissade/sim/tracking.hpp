@@ -16,15 +16,15 @@
 // Task metric (Table I): the forward displacement (along the initial heading) or the turned angle
 // (heading change, unwrapped), executed vs planned, relative error |executed - planned| / |planned|.
 // Auto picks the turned angle when the plan turns: |planned yaw| [rad] * l >= turnRatio * |planned
-// horizontal displacement|, l = the feet's mean horizontal distance from the base origin at the
-// plan's start (the distance the feet travel when the robot turns vs when it translates).
+// horizontal displacement|, l = the contact points' mean horizontal distance from the base origin at the
+// plan's start (the distance they travel when the robot turns vs when it translates).
 // Over K loops the planned value is the plan's motion composed K times.
 //
 // Joint tracking: |q_ref - q| of every joint at every control tick and at the end (Fig. 8).
 // Fall: base height above the ground below minHeightFraction of the plan's lowest, or tilt (angle
 // of the base z axis from the vertical) above maxTilt, at any control tick.
-// Foot forces: the normal force of every plan step, planned (plan foot_forces z) vs executed (the
-// plant's force averaged over the step).
+// Contact forces: the normal force (along the ground normal) of every plan step, planned vs
+// executed (the plant's force averaged over the step).
 #include <memory>
 #include <optional>
 #include <string>
@@ -33,7 +33,7 @@
 #include "glissade/contact/contact_model.hpp"
 #include "glissade/io/plan_io.hpp"
 #include "glissade/model/model.hpp"
-#include "glissade/ocp/plan.hpp"
+#include "glissade/problem/plan.hpp"
 #include "glissade/sim/mujoco_plant.hpp"
 #include "glissade/sim/tracking_controller.hpp"
 #include "glissade/sim/tracking_metrics.hpp"
@@ -69,7 +69,7 @@ struct TrackingOptions {
 std::optional<int> controlTicksPerStep(double rate, double dt);
 
 /// Throws InputError naming `file` and the key when `plan` does not belong to `model` (vector
-/// sizes of q, v, u, control, gaps, foot forces) or is not a usable plan (non-finite, non-unit quaternion).
+/// sizes of q, v, u, control, gaps, contact forces) or is not a usable plan (non-finite, non-unit quaternion).
 void checkPlanFits(const Model& model, const Plan& plan, const std::string& file);
 
 /// Base motion over a stretch of time, in the frame of its start: the position change rotated by
@@ -88,17 +88,19 @@ BaseMotion repeatMotion(const BaseMotion& motion, int times);
 /// The task metric for `plan` under `options` (options.metric unless Auto; the rule above).
 TaskMetric chooseTaskMetric(const Model& model, const Plan& plan, const TrackingOptions& options);
 
-/// Height of the base origin above the ground [m] and tilt of the base z axis from the vertical
-/// [deg] at configuration q (the first nq entries; a state x = (q, v) may be passed).
+/// Height of the base origin above the ground below it [m] (Ground::height) and tilt of the base z
+/// axis from the vertical [deg] at configuration q (the first nq entries; a state x = (q, v) may
+/// be passed). The one rule of fall detection (tracking and MPC).
 struct BasePosture {
   double height = 0.0;
   double tilt = 0.0;
 };
-BasePosture basePosture(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q, double groundHeight);
+BasePosture basePosture(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q, const Ground& ground);
 
-/// Completes an executed trajectory that has states, dt and per-step foot forces with foot
-/// positions, velocities, gaps and contact modes (the definitions of TrackingReport::executed).
-void addFootKinematics(const Model& model, double groundHeight, const ContactClassification& classification, Plan& p);
+/// Completes an executed trajectory that has states, dt, the contact model (its ground) and
+/// per-step contact forces with contact positions, velocities, gaps, normals and contact modes
+/// (the definitions of TrackingReport::executed).
+void addContactKinematics(const Model& model, const ContactClassification& classification, Plan& p);
 
 struct LoopReport {
   BaseMotion planned, executed;
@@ -118,8 +120,8 @@ struct TaskReport {
   std::optional<Circle> plannedCircle, executedCircle;
 };
 
-struct FootForceReport {
-  std::string foot;
+struct ContactForceReport {
+  std::string contact;
   double rmsError = 0.0;                    ///< of the normal force [N]
   std::optional<double> correlation;        ///< Pearson, planned vs executed normal force
   double plannedMean = 0.0, executedMean = 0.0;  ///< [N]
@@ -127,7 +129,7 @@ struct FootForceReport {
   /// Fraction of the steps where both agree on loaded vs unloaded (classification.openForceFraction).
   double contactAgreement = 0.0;
   /// Fraction of the planned normal impulse applied while the planned gap exceeds
-  /// classification.liftOffGap: support from a foot above the ground, which the planner's
+  /// classification.liftOffGap: support from a contact above the ground, which the planner's
   /// complementarity correction (2) allows and a hard-contact plant cannot give.
   double plannedAtDistance = 0.0;
 };
@@ -149,12 +151,13 @@ struct TrackingReport {
   TaskReport task;
   ErrorStatistics joints;                ///< |q_ref - q| over every joint and tick [rad]
   std::vector<ErrorStatistics> perJoint; ///< nu
-  std::vector<FootForceReport> feet;
+  std::vector<ContactForceReport> contacts;
   double saturatedFraction = 0.0;  ///< of the control ticks where clipping changed a torque
   /// The execution in plan layout: states at the plan's knots (K N + 1 of them; fewer after a
-  /// fall), per step the mean applied (u) and commanded (control) torques and the mean foot
-  /// forces; foot positions, velocities (sphere centres, after the step), gaps (at the midpoint
-  /// q (+) dt/2 v) and contact modes computed from them with our kinematics.
+  /// fall), per step the mean applied (u) and commanded (control) torques and the mean contact
+  /// forces; contact positions, velocities (sphere centres, after the step), gaps and normals (at
+  /// the midpoint q (+) dt/2 v, from the plan's ground) and contact modes computed from them with
+  /// our kinematics.
   Plan executed;
 
   /// The work failed (exit code 1 of `glissade track`).

@@ -17,7 +17,7 @@
 #include <Eigen/Core>
 
 #include "glissade/model/model.hpp"
-#include "glissade/ocp/plan.hpp"
+#include "glissade/problem/plan.hpp"
 
 namespace glissade {
 

@@ -57,7 +57,7 @@
 #include <Eigen/Core>
 
 #include "glissade/solver/riccati.hpp"
-#include "glissade/solver/shooting_problem.hpp"
+#include "glissade/problem/shooting_problem.hpp"
 #include "glissade/solver/thread_pool.hpp"
 
 namespace glissade {

@@ -13,7 +13,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "glissade/solver/shooting_problem.hpp"
+#include "glissade/problem/shooting_problem.hpp"
 
 namespace glissade {
 

@@ -25,7 +25,7 @@
 
 #include <Eigen/Core>
 
-#include "glissade/solver/shooting_problem.hpp"
+#include "glissade/problem/shooting_problem.hpp"
 
 namespace glissade {
 

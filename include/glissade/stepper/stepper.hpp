@@ -3,12 +3,17 @@
 // x[n+1] = f(x[n], u[n]), and its exact derivatives A = df/dx, B = df/du.
 //
 // State x = (q, v) (nq + nv, see model/state.hpp), control u (nu) [N m], time step dt [s].
-// Every foot is a contact, always (fixed problem size, continuous forces).
+// Every contact point of the model is a contact, always (fixed problem size, continuous forces).
+//
+// Contact frames (contact/ground.hpp): at the half step each contact sphere gets from the ground
+// its gap d_i and frame R_i = [t1 t2 n] (world); J_i = R_i^T J_w,i is its translational Jacobian
+// in that frame (J_w,i the world one of contactKinematics), so impulses, velocities and the cone
+// live in the contact frame, the normal on row 3i + 2. On flat ground R_i = I.
 //
 // step (Algorithm 1)
 //   1. half step          q_m = q0 (+) (dt/2) v0
-//   2. at q_m             d_i = foot gap (sphere to ground, < 0 penetrating), J = stacked foot
-//                         Jacobians (3nc x nv), M, h(q_m, v0), G = J M^-1 J^T [1/kg],
+//   2. at q_m             d_i = contact gap (sphere to ground, < 0 penetrating), J = stacked contact
+//                         Jacobians in the contact frames (3nc x nv), M, h(q_m, v0), G = J M^-1 J^T [1/kg],
 //                         c = J (v0 + dt M^-1 (S^T u_hat - h)) [m/s]   (S^T u_hat: torques on the joints)
 //                         G~ = G + diag over normals of exp(c1 tanh(c2 d_i))/c3        eq. (2)
 //                         c~ = c + d_i/dt on the normal of every penetrating contact   (drift compensation)
@@ -33,6 +38,12 @@
 //     (I - D + D rho G~) df = D rho (J M^-1 dF1/dp - dy/dp|_(v+,f)) dp
 //   for the parameters p = (q_m, v0, u_hat). dF1/dq_m = dt dRNEA/dq (rnea_derivatives.hpp),
 //   dF1/dv0 = dt dRNEA/dv - M, dF1/du_hat = -dt S^T, dy/dq_m = d(J v+)/dq + (C'(d) f_n + delta'(d)) dd/dq.
+//   With contact frames: the RNEA takes the world forces R_i f_i / dt, and a frame that depends on
+//   the contact position p_i (d R_i / d q = sum_k d R_i / d p_k (J_w,i)_k) adds
+//     dF1/dq_m  -= sum_i J_w,i^T T_i J_w,i,   T_i = [d R_i/d p_k f_i]_k       (3 x 3)
+//     dy_i/dq_m += U_i J_w,i,                 U_i = [(d R_i/d p_k)^T J_w,i v+]_k
+//   and d d_i / d q_m = g_i^T J_w,i with the ground's gap gradient g_i (the normal, for a plane).
+//   Both terms vanish on a ground with a constant frame (a plane), where the step skips them.
 //   The Lie-group Jacobians of q_m = q0 (+) (dt/2) v0 and q+ = q0 (+) (dt/2)(v0 + v+), and the
 //   saturation's derivative, chain them into A (2nv x 2nv, tangent space) and B (2nv x nu).
 //   At a regime boundary D is one element of the generalized Jacobian (cone_projection.hpp).
@@ -45,7 +56,7 @@
 //   not matter: stick has D = I and R invertible, separated has D = 0).
 //
 // Evaluation, with the tree-sparse factorization M = L^T D L and JL = J L^-1 (which keeps the
-// sparsity of each foot's support): G = JL D^-1 JL^T, c = J v0 + JL D^-1 w with
+// sparsity of each contact's support): G = JL D^-1 JL^T, c = J v0 + JL D^-1 w with
 // w = L^-T dt (S^T u_hat - h), v+ = v0 + L^-1 D^-1 (w + JL^T f); and for the derivatives, with
 // P = L^-T dF1/dp, J M^-1 dF1/dp = JL D^-1 P and dv+/dp = L^-1 D^-1 (JL^T df/dp - P): no
 // solve with M beyond the two triangular halves (applied to all 2nv + nu columns at once).
@@ -83,33 +94,45 @@ const char* toString(StepStatus status);
 /// A step whose result may be used (finite, forces in their cones).
 inline bool usable(StepStatus s) { return s == StepStatus::Ok || s == StepStatus::ContactInexact; }
 
-/// Per-contact outcome of the last step (also what plans report).
+/// Per-contact outcome of the last step in world coordinates (also what plans report).
 struct ContactState {
   double gap = 0.0;                      ///< d_i at the half step [m]
-  Eigen::Vector3d impulse = Eigen::Vector3d::Zero();   ///< f_i [N s], world frame
-  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  ///< y_i = (G~ f + c~)_i [m/s]
+  Eigen::Vector3d impulse = Eigen::Vector3d::Zero();   ///< R_i f_i [N s], world frame
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  ///< R_i y_i, y_i = (G~ f + c~)_i [m/s], world frame
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();   ///< ground normal n_i at the half step, world
   ContactRegimeInfo regime;              ///< separated / stick / slide / boundary (of the friction model solved)
 };
 
 class Stepper;
 
-/// Workspace of one Stepper (one per thread).
+/// Data of one Stepper (one per thread): the outputs of the last step, which costs and plans read
+/// (the first block, named and documented), then the step's workspace.
 struct StepperData {
   StepperData(const Model& model);
-  Data dynamics;
-  ConeQpSolver qp;
+  // --- outputs of the last step / stepDerivatives ------------------------------------------
+  Eigen::VectorXd appliedTorque;     ///< u_hat (nu) [N m]: the saturated control (7), or u without saturation
+  Eigen::VectorXd saturationSlope;   ///< d u_hat / d u (nu; the Jacobian is diagonal); ones without saturation
+  Data dynamics;                     ///< kinematics and dynamics at the half step q_m (contactPosition: sphere centres)
+  std::vector<ContactFrame> frames;  ///< per contact at q_m: gap, frame R_i, derivatives (ground.hpp)
+  Eigen::MatrixXd contactJacobian;   ///< 3nc x nv: rows 3i..3i+2 = R_i^T J_w,i, contact i in its frame
+  Eigen::VectorXd gaps;              ///< nc: d_i at q_m [m]
+  Eigen::VectorXd f;                 ///< 3nc: impulses in the contact frames [N s]
+  Eigen::VectorXd y;                 ///< 3nc: contact velocities after the step, contact frames [m/s]
+  std::vector<ContactRegimeInfo> regimes;  ///< nc
+  std::vector<ContactState> contacts;      ///< nc: the same in world coordinates
   ConeQpResult qpResult;
-  std::vector<ContactState> contacts;
-  // step; with M = L^T D L (mass_matrix_factorization.hpp):
-  Eigen::VectorXd qm, uHat, uSlope;
+  // --- workspace; with M = L^T D L (mass_matrix_factorization.hpp) ---------------------------
+  ConeQpSolver qp;
+  Eigen::VectorXd qm;
   Eigen::VectorXd w;           ///< L^-T dt (S^T u_hat - h)
   Eigen::VectorXd dInv;        ///< D^-1 (the diagonal)
-  Eigen::VectorXd vNext, vMean, f, y, gaps, c;
+  Eigen::VectorXd vNext, vMean, c;
   Eigen::MatrixXd JL;          ///< J L^-1 (3nc x nv): G = JL D^-1 JL^T
   Eigen::MatrixXd JLD;         ///< J L^-1 D^-1
   Eigen::MatrixXd G;
-  std::vector<ContactRegimeInfo> regimes;
   // derivatives (np = 2nv + nu parameters p = (q_m, v0, u_hat))
+  Eigen::VectorXd worldForces; ///< 3nc: R_i f_i / dt [N], the RNEA's contact forces
+  Eigen::MatrixXd frameTerm;   ///< 3 x nv: T_i^T J_w,i of a moving contact frame
   Eigen::MatrixXd Pt;          ///< np x nv: (L^-T dF1/dp)^T, then (dv+/dp)^T
   Eigen::MatrixXd E, rhs, Z;   ///< 3nc x nv, 3nc x np, 3nc x np
   Eigen::MatrixXd W, Dproj, intQm, intVm, intQn, intVn;

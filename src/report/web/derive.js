@@ -4,17 +4,29 @@
 // Index conventions (plan.json): states k = 0..N at time[k]; steps n = 0..N-1 lead from state n to
 // state n + 1. A step's quantities (forces, contact-point velocities, contact modes, torques) are
 // shown at the state the step ends in, as the optimizer's metrics do (the centre of pressure of
-// step n uses the foot positions of state n + 1).
+// step n uses the contact positions of state n + 1). Normal and tangential parts are taken with
+// the ground normal of each contact and step (contact_normals).
 
 export const CONTACT_MODES = ['open', 'stick', 'slip'];
 
-/// Index of a foot given by index or by name (throws on an unknown foot).
-export function footIndex(plan, foot) {
-  const feet = plan.robot.feet;
-  const index = typeof foot === 'number' ? foot : feet.findIndex((f) => f.name === foot);
-  if (!Number.isInteger(index) || index < 0 || index >= feet.length)
-    throw new Error(`unknown foot ${JSON.stringify(foot)} (feet: ${feet.map((f) => f.name).join(', ')})`);
+/// Index of a contact point given by index or by name (throws on an unknown one).
+export function contactIndex(plan, contact) {
+  const contacts = plan.robot.contacts;
+  const index = typeof contact === 'number' ? contact : contacts.findIndex((c) => c.name === contact);
+  if (!Number.isInteger(index) || index < 0 || index >= contacts.length)
+    throw new Error(`unknown contact point ${JSON.stringify(contact)} (contacts: ${contacts.map((c) => c.name).join(', ')})`);
   return index;
+}
+
+const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+
+/// The part of a 3-vector along the unit normal n and the norm of the rest.
+export function normalPart(v, n) {
+  return dot(v, n);
+}
+export function tangentialNorm(v, n) {
+  const s = dot(v, n);
+  return Math.hypot(v[0] - s * n[0], v[1] - s * n[1], v[2] - s * n[2]);
 }
 
 /// The step shown at state k: the one that ended there (state 0 shows the first step).
@@ -41,54 +53,64 @@ export function stateAtTime(trajectory, t) {
 }
 
 /// Contact mode per step ("open" | "stick" | "slip").
-export function contactModes(plan, foot) {
-  return plan.contact.map((step) => step[foot]);
+export function contactModes(plan, contact) {
+  return plan.contact.map((step) => step[contact]);
 }
 
-/// Normal (vertical) ground force per step [N].
-export function normalForces(trajectory, foot) {
-  return trajectory.foot_forces.map((step) => step[foot][2]);
+/// Normal ground force per step (along the ground normal at the contact) [N].
+export function normalForces(trajectory, contact) {
+  return trajectory.contact_forces.map((step, n) => normalPart(step[contact], trajectory.contact_normals[n][contact]));
 }
 
-/// Slip speed per step: the norm of the horizontal contact-point velocity while the foot is loaded,
-/// null while it is open [m/s].
-export function slipSpeeds(plan, foot) {
-  return plan.foot_velocities.map((step, n) =>
-    plan.contact[n][foot] === 'open' ? null : Math.hypot(step[foot][0], step[foot][1]));
+/// Slip speed per step: the norm of the contact-point velocity tangential to the ground while the
+/// contact is loaded, null while it is open [m/s].
+export function slipSpeeds(plan, contact) {
+  return plan.contact_velocities.map((step, n) =>
+    plan.contact[n][contact] === 'open' ? null : tangentialNorm(step[contact], plan.contact_normals[n][contact]));
 }
 
-/// Height of the lowest point of the foot sphere per state [m] (0 on flat ground).
-export function footHeights(plan, foot) {
-  const radius = plan.robot.feet[foot].radius;
-  return plan.foot_positions.map((state) => state[foot][2] - radius);
+/// Signed distance of a sphere (centre, radius) to the ground's planes: to the nearest one [m]
+/// (the sphere's height above the ground; on a ground without planes its height above z = 0).
+export function groundGap(ground, centre, radius) {
+  if (ground.planes.length === 0) return centre[2] - radius;
+  const distances = ground.planes.map((p) => dot([centre[0] - p.point[0], centre[1] - p.point[1], centre[2] - p.point[2]], p.normal));
+  return Math.min(...distances) - radius;
 }
 
-/// Centre of pressure of step n on the ground [x, y], null when no foot is loaded.
+/// Height of the lowest point of a contact sphere above the ground per state [m].
+export function contactHeights(plan, contact) {
+  const radius = plan.robot.contacts[contact].radius;
+  return plan.contact_positions.map((state) => groundGap(plan.ground, state[contact], radius));
+}
+
+/// Centre of pressure of step n on the ground [x, y] (weights: the normal forces), null when no
+/// contact is loaded.
 export function centreOfPressure(plan, n) {
   let load = 0;
   let x = 0;
   let y = 0;
-  plan.contact[n].forEach((mode, f) => {
+  plan.contact[n].forEach((mode, c) => {
     if (mode === 'open') return;
-    const fz = plan.foot_forces[n][f][2];
-    const p = plan.foot_positions[n + 1][f];
-    load += fz;
-    x += fz * p[0];
-    y += fz * p[1];
+    const fn = normalPart(plan.contact_forces[n][c], plan.contact_normals[n][c]);
+    const p = plan.contact_positions[n + 1][c];
+    load += fn;
+    x += fn * p[0];
+    y += fn * p[1];
   });
   return load > 0 ? [x / load, y / load] : null;
 }
 
-/// Joints grouped by the leg they move: for every foot the joints on the path from its body to the
-/// base, then the joints of no leg. Joint j moves body j + 1 (model/model.hpp).
+/// Joints grouped by the limb they move: for every contact point the joints on the path from its
+/// body to the base not already in an earlier group, then the joints of no limb. Joint j moves
+/// body j + 1 (model/model.hpp).
 export function jointGroups(robot) {
   const bodies = robot.bodies;
   const taken = new Set();
-  const groups = robot.feet.map((foot) => {
+  const groups = robot.contacts.map((contact) => {
     const joints = [];
-    for (let b = foot.body; b > 0; b = bodies[b].parent) joints.unshift(b - 1);
+    for (let b = contact.body; b > 0; b = bodies[b].parent) if (!taken.has(b - 1)) joints.unshift(b - 1);
     joints.forEach((j) => taken.add(j));
-    return { name: foot.name, joints };
+    return { name: contact.name, joints };
   });
   const rest = robot.joints.map((_, j) => j).filter((j) => !taken.has(j));
   if (rest.length > 0) groups.push({ name: 'other', joints: rest });

@@ -8,7 +8,7 @@ import { format } from './format.js';
 import { PathPlot, TimePlot, joinTables } from './plots.js';
 import { GHOST_COLORS, MODE_COLORS, Viewer } from './viewer.js';
 
-const FOOT_COLORS = ['#1f77b4', '#ff7f0e', '#2ca02c', '#9467bd', '#8c564b', '#e377c2', '#17becf', '#bcbd22'];
+const CONTACT_COLORS = ['#1f77b4', '#ff7f0e', '#2ca02c', '#9467bd', '#8c564b', '#e377c2', '#17becf', '#bcbd22'];
 const JOINT_COLORS = ['#1f77b4', '#ff7f0e', '#2ca02c', '#d62728', '#9467bd', '#8c564b'];
 const LIMIT_COLOR = '#555555';
 const SPEEDS = [0.1, 0.25, 0.5, 1, 2];
@@ -44,12 +44,12 @@ function headerEntries(data) {
   add('base displacement', m.base_displacement, (v) => `(${v.map((x) => format(x)).join(', ')}) m`);
   add('base yaw', m.base_yaw_deg, (v) => `${format(v)}°`);
   add('lift-offs', m.lift_off_events, (v) => {
-    const feet = (m.feet ?? []).map((f) => `${f.name} ${f.lift_offs}`).join(', ');
-    return `${v.length}${feet ? ` (${feet})` : ''}`;
+    const contacts = (m.contacts ?? []).map((c) => `${c.name} ${c.lift_offs}`).join(', ');
+    return `${v.length}${contacts ? ` (${contacts})` : ''}`;
   });
   add('slip distance', m.slip_distance, (v) => `${format(v)} m${m.loaded_slip_distance !== undefined ? ` (loaded ${format(m.loaded_slip_distance)} m)` : ''}`);
-  add('sliding foot-steps', m.sliding_foot_steps, (v) => `${v} of ${m.loaded_foot_steps ?? '?'} loaded`);
-  add('longest flight', m.longest_flight_steps, (v) => `${v} step${v === 1 ? '' : 's'} with every foot open`);
+  add('sliding contact-steps', m.sliding_foot_steps, (v) => `${v} of ${m.loaded_foot_steps ?? '?'} loaded`);
+  add('longest flight', m.longest_flight_steps, (v) => `${v} step${v === 1 ? '' : 's'} with every contact open`);
   add('max cone violation', m.max_cone_violation, (v) => `${format(v)} N`);
   add('max penetration', m.max_penetration, (v) => `${format(1e3 * v)} mm`);
   add('COM–COP deviation', m.com_cop_deviation, (v) => `${format(v)} m s`);
@@ -143,15 +143,15 @@ function buildControls(root, data, playback, viewer) {
 
 function buildPlots(root, data, onSeek) {
   const plan = data.plan;
-  const feet = plan.robot.feet;
+  const contacts = plan.robot.contacts;
   const states = plan.time;
   const steps = derive.stepTimes(plan);
   const plots = [];
   const time = (spec) => plots.push(new TimePlot(root, { xLabel: 't [s]', time: true, ...spec }, onSeek));
 
   time({
-    id: 'foot-heights', title: 'Foot heights (Fig. 3)', yLabel: 'height [m]', x: states,
-    series: feet.map((f, i) => ({ label: f.name, color: FOOT_COLORS[i % FOOT_COLORS.length], values: derive.footHeights(plan, i) })),
+    id: 'contact-heights', title: 'Contact heights above the ground (Fig. 3)', yLabel: 'height [m]', x: states,
+    series: contacts.map((c, i) => ({ label: c.name, color: CONTACT_COLORS[i % CONTACT_COLORS.length], values: derive.contactHeights(plan, i) })),
   });
   if (data.summary) {
     // Iteration 0 is the initial guess (cost 1); history[i] is the cost after iteration i + 1.
@@ -162,21 +162,21 @@ function buildPlots(root, data, onSeek) {
       series: [{ label: 'cost', color: '#d62728', values: [1, ...h.normalized_cost].map((c) => (c > 0 ? c : null)) }],
     }));
   }
-  feet.forEach((f, i) => {
+  contacts.forEach((f, i) => {
     const tables = [[steps, derive.normalForces(plan, i)], ...data.executed.map((e) => [derive.stepTimes(e), derive.normalForces(e, i)])];
     const joined = joinTables(tables);
     time({
-      id: `normal-force-${f.name}`, title: `Normal force ${f.name}${data.executed.length ? ': planned vs executed' : ''}`, yLabel: 'F_z [N]',
+      id: `normal-force-${f.name}`, title: `Normal force ${f.name}${data.executed.length ? ': planned vs executed' : ''}`, yLabel: 'F_n [N]',
       x: joined[0],
       series: [
-        { label: 'planned', color: FOOT_COLORS[i % FOOT_COLORS.length], values: joined[1], spanGaps: true },
+        { label: 'planned', color: CONTACT_COLORS[i % CONTACT_COLORS.length], values: joined[1], spanGaps: true },
         ...data.executed.map((e, k) => ({ label: e.name, color: GHOST_COLORS[k % GHOST_COLORS.length], dash: [6, 4], values: joined[k + 2], spanGaps: true })),
       ],
     });
   });
   time({
-    id: 'slip-speed', title: 'Slip speed while loaded', yLabel: '|v_xy| [m/s]', x: steps,
-    series: feet.map((f, i) => ({ label: f.name, color: FOOT_COLORS[i % FOOT_COLORS.length], values: derive.slipSpeeds(plan, i) })),
+    id: 'slip-speed', title: 'Slip speed while loaded', yLabel: '|v_t| [m/s]', x: steps,
+    series: contacts.map((f, i) => ({ label: f.name, color: CONTACT_COLORS[i % CONTACT_COLORS.length], values: derive.slipSpeeds(plan, i) })),
   });
   for (const group of derive.jointGroups(plan.robot)) {
     const limits = [...new Set(group.joints.map((j) => plan.robot.effort_limits[j]))];
@@ -237,23 +237,23 @@ function main() {
     }
   });
 
-  const foot = (f) => derive.footIndex(plan, f);
+  const contact = (c) => derive.contactIndex(plan, c);
   window.glissadeReport = {
     /// Frames drawn by the 3D view (> 0 once the first frame is on screen).
     frames: () => viewer.frames,
-    feet: () => plan.robot.feet.map((f) => f.name),
+    contacts: () => plan.robot.contacts.map((c) => c.name),
     /// Frames of the timeline (the plan's states, then more while an executed trajectory lasts).
     stateCount: () => frames.time.length,
     /// Frame shown (below stateCount(); the plan's state while within the plan) and its time [s].
     state: () => shown,
     time: () => frames.time[shown],
     playing: () => playback.playing,
-    /// Contact mode per step of a foot (name or index), as the page derives and draws it.
-    contactModes: (f) => derive.contactModes(plan, foot(f)),
-    /// The force arrow and friction cone drawn now at a foot:
-    /// {step, mode, arrowColor, coneColor, arrowVisible, coneVisible}.
-    drawnContact: (f) => ({ step: derive.stepAtState(planState(shown)), ...viewer.drawnContact(foot(f)) }),
-    /// World positions of the drawn base and feet of the robot and of each ghost.
+    /// Contact mode per step of a contact point (name or index), as the page derives and draws it.
+    contactModes: (c) => derive.contactModes(plan, contact(c)),
+    /// The force arrow and friction cone drawn now at a contact point:
+    /// {step, mode, arrowColor, coneColor, arrowVisible, coneVisible, coneAxis}.
+    drawnContact: (c) => ({ step: derive.stepAtState(planState(shown)), ...viewer.drawnContact(contact(c)) }),
+    /// World positions of the drawn base and contact spheres of the robot and of each ghost.
     drawnPose: () => viewer.drawnPose(),
     modeColors: () => ({ ...MODE_COLORS }),
     /// Every plot: {id, title, series: [{label, points, reference}]}.

@@ -1,5 +1,6 @@
 // The 3D view: the planned robot, ghosts of executed trajectories, contact forces coloured by
-// contact mode, friction cones at loaded feet, centre of mass and centre of pressure, ground grid.
+// contact mode, friction cones at loaded contacts (along the ground normal), centre of mass and
+// centre of pressure, a grid on every ground plane.
 // World frame as in the plan: z up, metres. Renders on demand (after a change), not continuously.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
@@ -7,7 +8,7 @@ import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import * as derive from './derive.js';
 
 export const MODE_COLORS = { open: '#9a9a9a', stick: '#2e9d4f', slip: '#e4572e' };
-const PLAN_COLORS = { base: '#5b6778', link: '#8c97a6', foot: '#37404d' };
+const PLAN_COLORS = { base: '#5b6778', link: '#8c97a6', contact: '#37404d' };
 export const GHOST_COLORS = ['#2f7fe0', '#9b4dca'];
 
 const Z = new THREE.Vector3(0, 0, 1);
@@ -26,7 +27,7 @@ function baseQuaternion(q) {
 function robotDimensions(plan) {
   const base = vector(plan.body_positions[0][0]);
   const toBase = baseQuaternion(plan.q[0]).invert();
-  const legLength = Math.max(...plan.foot_positions[0].map((p) => vector(p).distanceTo(base)), 0.05);
+  const legLength = Math.max(...plan.contact_positions[0].map((p) => vector(p).distanceTo(base)), 0.05);
   const linkRadius = 0.045 * legLength;
   const box = new THREE.Box3(new THREE.Vector3(), new THREE.Vector3());  // contains the base origin
   plan.robot.bodies.forEach((b, i) => {
@@ -43,7 +44,7 @@ function robotDimensions(plan) {
 }
 
 /// One drawn robot: a box for the base, capsules (cylinder + joint spheres) between body origins
-/// and from each foot's body to its sphere, the feet as spheres of their radius.
+/// and from each contact point's body to its sphere, the contact points as spheres of their radius.
 class RobotFigure {
   constructor(scene, robot, dims, colors, opacity) {
     const material = (color) => new THREE.MeshStandardMaterial({
@@ -58,10 +59,10 @@ class RobotFigure {
     this.group.add(this.base);
     const cylinder = new THREE.CylinderGeometry(1, 1, 1, 16);
     const joint = new THREE.SphereGeometry(1.25 * dims.linkRadius, 16, 12);
-    // Segments: [from body, to body] for every body with a parent, [foot's body, foot] for every foot.
+    // Segments: [from body, to body] for every body with a parent, [contact's body, contact] for every contact point.
     this.segments = [];
-    robot.bodies.forEach((b, i) => { if (b.parent >= 0) this.segments.push({ from: b.parent, to: i, foot: false }); });
-    robot.feet.forEach((f, i) => this.segments.push({ from: f.body, to: i, foot: true }));
+    robot.bodies.forEach((b, i) => { if (b.parent >= 0) this.segments.push({ from: b.parent, to: i, contact: false }); });
+    robot.contacts.forEach((c, i) => this.segments.push({ from: c.body, to: i, contact: true }));
     for (const s of this.segments) {
       s.mesh = new THREE.Mesh(cylinder, linkMaterial);
       this.group.add(s.mesh);
@@ -72,8 +73,8 @@ class RobotFigure {
       this.group.add(mesh);
       return mesh;
     });
-    this.feet = robot.feet.map((f) => {
-      const mesh = new THREE.Mesh(new THREE.SphereGeometry(f.radius, 20, 14), material(colors.foot));
+    this.contacts = robot.contacts.map((c) => {
+      const mesh = new THREE.Mesh(new THREE.SphereGeometry(Math.max(c.radius, 0.25 * dims.linkRadius), 20, 14), material(colors.contact));
       this.group.add(mesh);
       return mesh;
     });
@@ -82,16 +83,16 @@ class RobotFigure {
   /// Poses the figure at state k of `trajectory` (plan.json layout).
   setState(trajectory, k) {
     const bodies = trajectory.body_positions[k];
-    const feet = trajectory.foot_positions[k];
+    const contacts = trajectory.contact_positions[k];
     const rotation = baseQuaternion(trajectory.q[k]);
     this.base.quaternion.copy(rotation);
     this.base.position.copy(this.dims.baseCentre).applyQuaternion(rotation).add(vector(bodies[0]));
     this.joints.forEach((mesh, i) => mesh.position.copy(vector(bodies[i])));
-    this.feet.forEach((mesh, i) => mesh.position.copy(vector(feet[i])));
+    this.contacts.forEach((mesh, i) => mesh.position.copy(vector(contacts[i])));
     const r = this.dims.linkRadius;
     for (const s of this.segments) {
       const a = vector(bodies[s.from]);
-      const b = vector(s.foot ? feet[s.to] : bodies[s.to]);
+      const b = vector(s.contact ? contacts[s.to] : bodies[s.to]);
       const length = a.distanceTo(b);
       s.mesh.visible = length > 1e-4;
       if (!s.mesh.visible) continue;
@@ -105,12 +106,12 @@ class RobotFigure {
     const p = (v) => [v.x, v.y, v.z];
     return {
       base: { position: p(this.base.position), quaternion: [this.base.quaternion.x, this.base.quaternion.y, this.base.quaternion.z, this.base.quaternion.w] },
-      feet: this.feet.map((m) => p(m.position)),
+      contacts: this.contacts.map((m) => p(m.position)),
     };
   }
 }
 
-/// Force arrow and friction cone of one foot.
+/// Force arrow and friction cone of one contact point.
 class ContactFigure {
   constructor(scene, dims, mu) {
     this.arrow = new THREE.ArrowHelper(Z, new THREE.Vector3(), 1, MODE_COLORS.open);
@@ -127,8 +128,8 @@ class ContactFigure {
     this.mode = 'open';
   }
 
-  /// contact point (world), force [N], mode, weight [N].
-  set(point, force, mode, weight) {
+  /// contact point (world), force [N], ground normal (unit), mode, weight [N].
+  set(point, force, normal, mode, weight) {
     const f = vector(force);
     const length = (f.length() / weight) * this.forceScale;
     this.arrow.visible = length > 2e-3;
@@ -140,6 +141,7 @@ class ContactFigure {
     this.arrow.setColor(MODE_COLORS[mode]);
     this.cone.visible = mode !== 'open';
     this.cone.position.copy(point);
+    this.cone.quaternion.setFromUnitVectors(Z, vector(normal).normalize());
     this.coneMaterial.color.set(MODE_COLORS[mode]);
     this.mode = mode;
   }
@@ -153,6 +155,7 @@ class ContactFigure {
       coneColor: hex(this.coneMaterial),
       arrowVisible: this.arrow.visible,
       coneVisible: this.cone.visible,
+      coneAxis: ((a) => [a.x, a.y, a.z])(Z.clone().applyQuaternion(this.cone.quaternion)),
     };
   }
 }
@@ -181,10 +184,10 @@ export class Viewer {
     this.robot = new RobotFigure(this.scene, plan.robot, dims, PLAN_COLORS, 1);
     this.ghosts = executed.map((trajectory, i) => {
       const color = GHOST_COLORS[i % GHOST_COLORS.length];
-      return new RobotFigure(this.scene, plan.robot, dims, { base: color, link: color, foot: color }, 0.3);
+      return new RobotFigure(this.scene, plan.robot, dims, { base: color, link: color, contact: color }, 0.3);
     });
-    this.contacts = plan.robot.feet.map(() => new ContactFigure(this.scene, dims, plan.mu));
-    this.modes = plan.robot.feet.map((_, f) => derive.contactModes(plan, f));
+    this.contacts = plan.robot.contacts.map(() => new ContactFigure(this.scene, dims, plan.mu));
+    this.modes = plan.robot.contacts.map((_, c) => derive.contactModes(plan, c));
 
     const marker = (color, radius) => {
       const mesh = new THREE.Mesh(new THREE.CircleGeometry(radius, 24), new THREE.MeshBasicMaterial({ color, depthWrite: false }));
@@ -214,20 +217,32 @@ export class Viewer {
     this.resize(container);
   }
 
+  /// A grid and a floor on every plane of the ground, centred below the base's path.
   addGround(dims) {
     const xs = this.plan.body_positions.map((s) => s[0][0]);
     const ys = this.plan.body_positions.map((s) => s[0][1]);
     const margin = 2 * dims.legLength + 0.5;
     const size = Math.ceil(2 * Math.max(Math.max(...xs) - Math.min(...xs), Math.max(...ys) - Math.min(...ys), 0) + 2 * margin);
-    const cx = (Math.max(...xs) + Math.min(...xs)) / 2;
-    const cy = (Math.max(...ys) + Math.min(...ys)) / 2;
-    const grid = new THREE.GridHelper(size, Math.round(size / 0.1), '#8a93a0', '#c9ced6');
-    grid.rotateX(Math.PI / 2);
-    grid.position.set(Math.round(cx), Math.round(cy), 0);
-    this.scene.add(grid);
-    const floor = new THREE.Mesh(new THREE.PlaneGeometry(size, size), new THREE.MeshStandardMaterial({ color: '#e6e9ee', roughness: 1 }));
-    floor.position.set(grid.position.x, grid.position.y, -1e-3);
-    this.scene.add(floor);
+    const cx = Math.round((Math.max(...xs) + Math.min(...xs)) / 2);
+    const cy = Math.round((Math.max(...ys) + Math.min(...ys)) / 2);
+    for (const plane of this.plan.ground.planes) {
+      const normal = vector(plane.normal).normalize();
+      const point = vector(plane.point);
+      // The point of the plane below (cx, cy) along z (or the plane's own point when it is vertical).
+      const centre = Math.abs(normal.z) > 1e-6
+        ? new THREE.Vector3(cx, cy, point.z - (normal.x * (cx - point.x) + normal.y * (cy - point.y)) / normal.z)
+        : point;
+      const group = new THREE.Group();
+      group.position.copy(centre);
+      group.quaternion.setFromUnitVectors(Z, normal);
+      const grid = new THREE.GridHelper(size, Math.round(size / 0.1), '#8a93a0', '#c9ced6');
+      grid.rotateX(Math.PI / 2);
+      group.add(grid);
+      const floor = new THREE.Mesh(new THREE.PlaneGeometry(size, size), new THREE.MeshStandardMaterial({ color: '#e6e9ee', roughness: 1 }));
+      floor.position.set(0, 0, -1e-3);
+      group.add(floor);
+      this.scene.add(group);
+    }
   }
 
   resize(container) {
@@ -249,10 +264,10 @@ export class Viewer {
     this.robot.setState(plan, k);
     this.ghosts.forEach((ghost, i) => ghost.setState(this.executed[i], derive.stateAtTime(this.executed[i], t)));
     const n = derive.stepAtState(k);
-    this.contacts.forEach((contact, f) => {
-      const centre = plan.foot_positions[n + 1][f];
-      const point = new THREE.Vector3(centre[0], centre[1], centre[2] - plan.robot.feet[f].radius);
-      contact.set(point, plan.foot_forces[n][f], this.modes[f][n], this.weight);
+    this.contacts.forEach((contact, c) => {
+      const normal = vector(plan.contact_normals[n][c]);
+      const point = vector(plan.contact_positions[n + 1][c]).addScaledVector(normal, -plan.robot.contacts[c].radius);
+      contact.set(point, plan.contact_forces[n][c], plan.contact_normals[n][c], this.modes[c][n], this.weight);
     });
     const com = vector(plan.com_positions[k]);
     this.com.position.copy(com);
@@ -295,7 +310,7 @@ export class Viewer {
     return { robot: this.robot.pose(), ghosts: this.ghosts.map((g) => g.pose()) };
   }
 
-  drawnContact(foot) {
-    return this.contacts[foot].drawn();
+  drawnContact(contact) {
+    return this.contacts[contact].drawn();
   }
 }

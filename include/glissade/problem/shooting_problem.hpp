@@ -27,6 +27,11 @@
 // Named cost parts: costPartCount() scalar parts whose sum is the cost (e.g. "regularization",
 // "goal", "terminal"). step() and terminalCost() ADD their parts into `parts`; the solver reports
 // the parts of every iteration's trajectory.
+//
+// Absolute time: knot n lies at startTime() + n timeStep() [s]. A time-varying problem evaluates
+// its knot n at that time (time windows of cost terms, schedules); the receding-horizon controller
+// advances the start time by the knots it shifts (mpc/mpc.hpp). The solver itself does not use
+// time. The start time may change only between solves, never during one.
 #include <memory>
 #include <string>
 
@@ -81,6 +86,14 @@ class ShootingProblem {
   virtual int costPartCount() const = 0;
   virtual std::string costPartName(int part) const = 0;
 
+  /// Duration of one knot [s] (> 0). Discrete-time problems without a physical time may keep the
+  /// default: one unit per knot.
+  virtual double timeStep() const { return 1.0; }
+  /// Absolute time of knot 0 [s] (default 0).
+  double startTime() const { return startTime_; }
+  /// Sets the absolute time of knot 0; `t0` must be finite (std::invalid_argument otherwise).
+  void setStartTime(double t0);
+
   /// Scratch memory for one thread.
   virtual std::unique_ptr<ProblemWorkspace> createWorkspace() const = 0;
 
@@ -100,6 +113,13 @@ class ShootingProblem {
   virtual bool linearize(int n, const ConstVectorRef& x, const ConstVectorRef& u, ProblemWorkspace& ws,
                          KnotDerivatives& out) const = 0;
   virtual bool linearizeTerminal(const ConstVectorRef& x, ProblemWorkspace& ws, TerminalDerivatives& out) const = 0;
+
+ protected:
+  /// Absolute time of knot n.
+  double knotTime(int n) const { return startTime_ + n * timeStep(); }
+
+ private:
+  double startTime_ = 0.0;
 };
 
 /// A problem whose state space is R^nx: ndx = nx, x (+) dx = x + dx, x1 (-) x0 = x1 - x0.

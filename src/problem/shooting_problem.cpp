@@ -1,4 +1,7 @@
-#include "glissade/solver/shooting_problem.hpp"
+#include "glissade/problem/shooting_problem.hpp"
+
+#include <cmath>
+#include <stdexcept>
 
 namespace glissade {
 
@@ -20,6 +23,11 @@ TerminalDerivatives::TerminalDerivatives(int ndx)
     : lx(Eigen::VectorXd::Zero(ndx)), lxx(Eigen::MatrixXd::Zero(ndx, ndx)) {}
 
 bool TerminalDerivatives::allFinite() const { return lx.allFinite() && lxx.allFinite(); }
+
+void ShootingProblem::setStartTime(double t0) {
+  if (!std::isfinite(t0)) throw std::invalid_argument("ShootingProblem::setStartTime: the time must be finite");
+  startTime_ = t0;
+}
 
 void VectorSpaceProblem::integrate(const ConstVectorRef& x, const ConstVectorRef& dx, VectorRef out) const {
   out = x + dx;

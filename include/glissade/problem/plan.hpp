@@ -3,10 +3,14 @@
 // consistent by construction: re-simulating u reproduces x), with the contact outcome of every
 // step, and the task metrics the scenarios are judged by.
 //
-// Contact modes per foot and step (thresholds in ContactClassification):
+// Contact modes per contact point and step (contactMode; thresholds in ContactClassification).
+// Normal and tangential parts are taken with the ground normal n at the contact (F_n = F . n,
+// F_t = F - F_n n, likewise the velocity):
 //   Open   normal force below openForceFraction of the body weight (m g)
 //   Stick  loaded, and the cone solver's regime is stick (tangential velocity after the step 0)
-//   Slip   loaded and sliding (regime slide, or tangential speed >= slipSpeed at a regime boundary)
+//   Slip   loaded and sliding (regime slide, or tangential speed >= slipSpeed at a regime boundary;
+//          without a regime (a simulator's contacts) tangential speed >= slipSpeed)
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -25,19 +29,26 @@ struct ContactClassification {
   double liftOffGap = 0.005;        ///< [m]: an open interval counts as a lift-off once the gap exceeds this
 };
 
+/// The mode of one contact over one step: from its world force and velocity, the ground normal,
+/// the cone solver's regime when there is one, and the open threshold [N].
+ContactMode contactMode(const Vec3& force, const Vec3& velocity, const Vec3& normal,
+                        std::optional<ContactRegime> regime, double openForce,
+                        const ContactClassification& classification);
+
 struct Plan {
   double dt = 0.0;                          ///< [s]
-  /// The stepper's contact model: mu, the coefficients of (2), drift compensation, ground height,
+  /// The stepper's contact model: mu, the coefficients of (2), drift compensation, the ground,
   /// friction model (cone-solver settings are not part of plan.json).
   ContactOptions contact;
   std::vector<Eigen::VectorXd> q, v;        ///< N + 1 states
   std::vector<Eigen::VectorXd> u;           ///< N applied torques (after saturation) [N m]
   std::vector<Eigen::VectorXd> control;     ///< N optimizer controls (before saturation)
-  std::vector<Matrix3X> footPositions;      ///< N + 1: sphere centres at the states [m]
-  std::vector<Matrix3X> footForces;         ///< N: ground force on each foot over the step [N], world
-  std::vector<Matrix3X> footVelocities;     ///< N: contact-point velocity after the step [m/s]
+  std::vector<Matrix3X> contactPositions;   ///< N + 1: sphere centres at the states [m]
+  std::vector<Matrix3X> contactForces;      ///< N: ground force on each contact over the step [N], world
+  std::vector<Matrix3X> contactVelocities;  ///< N: contact-point velocity after the step [m/s], world
+  std::vector<Matrix3X> contactNormals;     ///< N: ground normal at the step's midpoint, world
   std::vector<Eigen::VectorXd> gaps;        ///< N: gap at the step's midpoint [m]
-  std::vector<std::vector<ContactMode>> modes;  ///< N x nfeet
+  std::vector<std::vector<ContactMode>> modes;  ///< N x ncontacts
   std::vector<StepStatus> status;           ///< N
   int knots() const { return static_cast<int>(u.size()); }
 };
@@ -46,9 +57,9 @@ struct Plan {
 Plan rolloutPlan(const Stepper& stepper, const Eigen::VectorXd& x0, const std::vector<Eigen::VectorXd>& controls,
                  const ContactClassification& classification = {});
 
-/// One interval during which a foot is open and rises above liftOffGap.
+/// One interval during which a contact point is open and rises above liftOffGap.
 struct LiftOff {
-  int foot = 0;
+  int contact = 0;
   double start = 0.0, end = 0.0;  ///< [s]
   double clearance = 0.0;         ///< max gap during the interval [m]
 };
@@ -57,15 +68,15 @@ struct PlanMetrics {
   Vec3 baseDisplacement = Vec3::Zero();  ///< final - initial base position, world [m]
   double baseYaw = 0.0;                  ///< heading change [deg]
   std::vector<LiftOff> liftOffs;
-  std::vector<int> liftOffCount;         ///< per foot
-  std::vector<double> maxClearance;      ///< per foot: max gap over the plan [m]
-  std::vector<double> slipDistance;      ///< per foot: sum of |v_t| dt over loaded steps [m]
+  std::vector<int> liftOffCount;         ///< per contact point
+  std::vector<double> maxClearance;      ///< per contact point: max gap over the plan [m]
+  std::vector<double> slipDistance;      ///< per contact point: sum of |v_t| dt over loaded steps [m]
   double totalSlipDistance = 0.0;        ///< [m]
-  /// Slip distance of feet carrying more than 10% of the body weight while moving faster than 1 cm/s.
+  /// Slip distance of contacts carrying more than 10% of the body weight while moving faster than 1 cm/s.
   double loadedSlipDistance = 0.0;       ///< [m]
-  int loadedFootSteps = 0;               ///< foot-steps not open
+  int loadedFootSteps = 0;               ///< contact-steps not open
   int slidingFootSteps = 0;              ///< of those, in mode Slip
-  int longestFlight = 0;                 ///< most consecutive steps with every foot open
+  int longestFlight = 0;                 ///< most consecutive steps with every contact open
   double maxConeViolation = 0.0;         ///< max (|F_t| - mu F_n)+ [N]
   double maxPenetration = 0.0;           ///< max (-gap)+ [m]
   double comCopDeviation = 0.0;          ///< integral of |COM_xy - COP_xy| dt over loaded steps [m s]

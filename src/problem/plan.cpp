@@ -1,4 +1,4 @@
-#include "glissade/ocp/plan.hpp"
+#include "glissade/problem/plan.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -21,10 +21,10 @@ const char* toString(ContactMode mode) {
 
 namespace {
 
-Matrix3X footCentres(const Model& model, Data& data, const Eigen::VectorXd& q) {
+Matrix3X contactCentres(const Model& model, Data& data, const Eigen::VectorXd& q) {
   forwardKinematics(model, data, q);
-  footKinematics(model, data);
-  return data.footPosition;
+  contactKinematics(model, data);
+  return data.contactPosition;
 }
 
 double heading(const Eigen::VectorXd& q) {
@@ -32,12 +32,26 @@ double heading(const Eigen::VectorXd& q) {
   return std::atan2(R(1, 0), R(0, 0));
 }
 
+/// Normal and tangential parts of a world vector for the unit normal n.
+double normalPart(const Vec3& a, const Vec3& n) { return a.dot(n); }
+Vec3 tangentialPart(const Vec3& a, const Vec3& n) { return a - a.dot(n) * n; }
+
 }  // namespace
+
+ContactMode contactMode(const Vec3& force, const Vec3& velocity, const Vec3& normal, std::optional<ContactRegime> regime,
+                        double openForce, const ContactClassification& classification) {
+  if (normalPart(force, normal) < openForce) return ContactMode::Open;
+  const double speed = tangentialPart(velocity, normal).norm();
+  if (!regime) return speed >= classification.slipSpeed ? ContactMode::Slip : ContactMode::Stick;
+  if (*regime == ContactRegime::Slide || (*regime == ContactRegime::Boundary && speed >= classification.slipSpeed))
+    return ContactMode::Slip;
+  return ContactMode::Stick;
+}
 
 Plan rolloutPlan(const Stepper& stepper, const Eigen::VectorXd& x0, const std::vector<Eigen::VectorXd>& controls,
                  const ContactClassification& classification) {
   const Model& model = stepper.model();
-  const int nq = model.nq(), nv = model.nv(), nf = model.nfeet();
+  const int nq = model.nq(), nv = model.nv(), nf = model.ncontacts();
   const double dt = stepper.options().dt;
   const double openForce = classification.openForceFraction * model.totalMass() * model.gravity().norm();
   StepperData data = stepper.createData();
@@ -48,31 +62,27 @@ Plan rolloutPlan(const Stepper& stepper, const Eigen::VectorXd& x0, const std::v
   Eigen::VectorXd x = x0, next(x0.size());
   plan.q.push_back(x.head(nq));
   plan.v.push_back(x.tail(nv));
-  plan.footPositions.push_back(footCentres(model, kinematics, x.head(nq)));
+  plan.contactPositions.push_back(contactCentres(model, kinematics, x.head(nq)));
   for (const Eigen::VectorXd& u : controls) {
     plan.status.push_back(stepper.step(data, x, u, next));
     x = next;
     plan.q.push_back(x.head(nq));
     plan.v.push_back(x.tail(nv));
-    plan.footPositions.push_back(footCentres(model, kinematics, x.head(nq)));
-    plan.u.push_back(data.uHat);
+    plan.contactPositions.push_back(contactCentres(model, kinematics, x.head(nq)));
+    plan.u.push_back(data.appliedTorque);
     plan.control.push_back(u);
-    Matrix3X forces(3, nf), velocities(3, nf);
+    Matrix3X forces(3, nf), velocities(3, nf), normals(3, nf);
     std::vector<ContactMode> modes(nf);
     for (int i = 0; i < nf; ++i) {
       const ContactState& c = data.contacts[i];
       forces.col(i) = c.impulse / dt;
       velocities.col(i) = c.velocity;
-      if (forces(2, i) < openForce)
-        modes[i] = ContactMode::Open;
-      else if (c.regime.regime == ContactRegime::Slide ||
-               (c.regime.regime == ContactRegime::Boundary && c.velocity.head<2>().norm() >= classification.slipSpeed))
-        modes[i] = ContactMode::Slip;
-      else
-        modes[i] = ContactMode::Stick;
+      normals.col(i) = c.normal;
+      modes[i] = contactMode(forces.col(i), c.velocity, c.normal, c.regime.regime, openForce, classification);
     }
-    plan.footForces.push_back(forces);
-    plan.footVelocities.push_back(velocities);
+    plan.contactForces.push_back(forces);
+    plan.contactVelocities.push_back(velocities);
+    plan.contactNormals.push_back(normals);
     plan.gaps.push_back(data.gaps);
     plan.modes.push_back(std::move(modes));
   }
@@ -80,7 +90,7 @@ Plan rolloutPlan(const Stepper& stepper, const Eigen::VectorXd& x0, const std::v
 }
 
 PlanMetrics computeMetrics(const Model& model, const Plan& plan, const ContactClassification& classification) {
-  const int nf = model.nfeet(), N = plan.knots();
+  const int nf = model.ncontacts(), N = plan.knots();
   const double weight = model.totalMass() * model.gravity().norm();
   PlanMetrics m;
   m.liftOffCount.assign(nf, 0);
@@ -100,12 +110,13 @@ PlanMetrics computeMetrics(const Model& model, const Plan& plan, const ContactCl
     double normalSum = 0.0;
     Eigen::Vector2d cop = Eigen::Vector2d::Zero();
     for (int i = 0; i < nf; ++i) {
-      const Vec3 F = plan.footForces[n].col(i);
+      const Vec3 F = plan.contactForces[n].col(i), normal = plan.contactNormals[n].col(i);
+      const double Fn = normalPart(F, normal);
       const double gap = plan.gaps[n][i];
-      const double speed = plan.footVelocities[n].col(i).head<2>().norm();
+      const double speed = tangentialPart(plan.contactVelocities[n].col(i), normal).norm();
       m.maxClearance[i] = std::max(m.maxClearance[i], gap);
       m.maxPenetration = std::max(m.maxPenetration, -gap);
-      m.maxConeViolation = std::max(m.maxConeViolation, F.head<2>().norm() - plan.contact.mu * F[2]);
+      m.maxConeViolation = std::max(m.maxConeViolation, tangentialPart(F, normal).norm() - plan.contact.mu * Fn);
       const bool open = plan.modes[n][i] == ContactMode::Open;
       if (open) {
         if (openSince[i] < 0) {
@@ -126,9 +137,9 @@ PlanMetrics computeMetrics(const Model& model, const Plan& plan, const ContactCl
         ++m.loadedFootSteps;
         m.slidingFootSteps += plan.modes[n][i] == ContactMode::Slip;
         m.slipDistance[i] += speed * plan.dt;
-        if (F[2] > 0.1 * weight && speed > 0.01) m.loadedSlipDistance += speed * plan.dt;
-        normalSum += F[2];
-        cop += F[2] * plan.footPositions[n + 1].col(i).head<2>();
+        if (Fn > 0.1 * weight && speed > 0.01) m.loadedSlipDistance += speed * plan.dt;
+        normalSum += Fn;
+        cop += Fn * plan.contactPositions[n + 1].col(i).head<2>();
       }
     }
     flight = allOpen ? flight + 1 : 0;

@@ -1,4 +1,4 @@
-#include "glissade/ocp/initial_guess.hpp"
+#include "glissade/problem/initial_guess.hpp"
 
 #include <Eigen/Cholesky>
 
@@ -9,26 +9,35 @@
 
 namespace glissade {
 
-Eigen::VectorXd gravityCompensation(const Model& model, const Eigen::VectorXd& q) {
+Eigen::VectorXd gravityCompensation(const Model& model, const Eigen::VectorXd& q, const Ground& ground) {
   Data data = model.createData();
   forwardKinematics(model, data, q);
-  footKinematics(model, data);
+  contactKinematics(model, data);
+  std::vector<ContactFrame> frames(model.ncontacts());
+  contactFrames(model, data, ground, frames);
+  std::vector<int> support;
+  for (int c = 0; c < model.ncontacts(); ++c)
+    if (frames[c].gap < kSupportGap) support.push_back(c);
+  if (support.empty())
+    for (int c = 0; c < model.ncontacts(); ++c) support.push_back(c);
+  Eigen::MatrixXd J(3 * support.size(), model.nv());
+  for (std::size_t i = 0; i < support.size(); ++i) J.middleRows<3>(3 * i) = data.contactJacobian.middleRows<3>(3 * support[i]);
   Eigen::VectorXd g(model.nv());
   nonlinearEffects(model, data, Eigen::VectorXd::Zero(model.nv()), g);
-  const Eigen::MatrixXd Jb = data.footJacobian.leftCols<6>();
-  // Least-norm F with Jb^T F = g_base (a small ridge keeps it defined with fewer than 3 feet).
+  const Eigen::MatrixXd Jb = J.leftCols<6>();
+  // Least-norm F with Jb^T F = g_base (a small ridge keeps it defined with fewer than 3 contacts).
   const Eigen::MatrixXd JtJ = Jb.transpose() * Jb + 1e-12 * Eigen::MatrixXd::Identity(6, 6);
   const Eigen::VectorXd F = Jb * JtJ.ldlt().solve(g.head<6>());
-  return g.tail(model.nu()) - data.footJacobian.rightCols(model.nu()).transpose() * F;
+  return g.tail(model.nu()) - J.rightCols(model.nu()).transpose() * F;
 }
 
 StandingGuess standingGuess(const Model& model, const Eigen::VectorXd& x0, InitialGuess guess, int horizon,
-                            bool saturated, const StandingGains& gains) {
+                            bool saturated, const Ground& ground, const StandingGains& gains) {
   const int nu = model.nu(), nv = model.nv();
   Eigen::VectorXd u = Eigen::VectorXd::Zero(nu);
   StandingGuess out;
   if (guess == InitialGuess::GravityCompensation) {
-    const Eigen::VectorXd tau = gravityCompensation(model, x0.head(model.nq()));
+    const Eigen::VectorXd tau = gravityCompensation(model, x0.head(model.nq()), ground);
     Eigen::VectorXd slope = Eigen::VectorXd::Ones(nu);
     if (saturated) {
       unsaturateInput(tau, model.effortLimit(), u);

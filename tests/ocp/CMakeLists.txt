@@ -1,2 +1,0 @@
-glissade_add_test(NAME test_locomotion_problem SOURCES test_locomotion_problem.cpp
-  LIBS glissade_ocp glissade_numerics)

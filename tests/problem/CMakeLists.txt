@@ -1,0 +1,4 @@
+# The problem layer (problem/): cost terms against finite differences, stages, absolute time, and
+# a cost term registered from outside the library (docs/extending.md).
+glissade_add_test(NAME test_stage_problem SOURCES test_stage_problem.cpp LIBS glissade_problem glissade_solver)
+glissade_add_test(NAME test_custom_term SOURCES test_custom_term.cpp LIBS glissade_io)
