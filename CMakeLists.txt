@@ -1,20 +1,31 @@
 cmake_minimum_required(VERSION 3.25)
-project(glissade VERSION 0.1.0 LANGUAGES CXX)
+project(glissade VERSION 0.2.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The static libraries also go into the Python module and into downstream shared libraries.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 
+# Components (docs/install.md): the core (model to solver, problem layer, YAML/JSON I/O) needs
+# Eigen, yaml-cpp and nlohmann-json only; the others are optional.
+include(CMakeDependentOption)
+option(GLISSADE_WITH_MUJOCO "Component mujoco: MJCF, check-model, the tracking and MPC plants (MuJoCo)" ON)
+option(GLISSADE_WITH_REPORT "Component report: the HTML report (Node.js and npm at build time)" ON)
+# The command and the benchmarks need components; without them they are off.
+cmake_dependent_option(GLISSADE_BUILD_CLI "The glissade command (CLI11)" ON
+                       "GLISSADE_WITH_MUJOCO;GLISSADE_WITH_REPORT" OFF)
+cmake_dependent_option(GLISSADE_BUILD_BENCH "The Google Benchmark suite" ON "GLISSADE_WITH_MUJOCO" OFF)
+option(GLISSADE_BUILD_PYTHON "The Python module (pybind11, numpy)" OFF)
 option(GLISSADE_NATIVE "Compile with -march=native (for benchmarks on this machine)" OFF)
 option(GLISSADE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GLISSADE_BUILD_TESTS "Build the test suite" ON)
-option(GLISSADE_BUILD_BENCH "Build the Google Benchmark suite" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-unused-parameter)
 if(GLISSADE_NATIVE)
@@ -26,23 +37,37 @@ if(GLISSADE_SANITIZE)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(urdfdom REQUIRED)
 find_package(yaml-cpp 0.7 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
-find_package(CLI11 2.1 CONFIG REQUIRED)
-find_package(TBB 2021 REQUIRED)
-find_package(mujoco 2.2 REQUIRED)
 find_package(Threads REQUIRED)
+if(GLISSADE_WITH_MUJOCO)
+  find_package(mujoco 2.2 REQUIRED)
+endif()
+if(GLISSADE_BUILD_CLI)
+  find_package(CLI11 2.1 CONFIG REQUIRED)
+endif()
+
+include(GNUInstallDirs)
+set(GLISSADE_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/glissade)
 
 # One static library per module (src/<module>/CMakeLists.txt defines glissade_<module> and its
-# dependencies on other modules); `glissade` is all of them.
+# dependencies on other modules); glissade_core, glissade_mujoco and glissade_report are the
+# components (glissade::core, glissade::mujoco, glissade::report when installed); `glissade` is
+# all that was built.
 add_library(glissade_headers INTERFACE)
-target_include_directories(glissade_headers INTERFACE ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(glissade_headers INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                                      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(glissade_headers INTERFACE Eigen3::Eigen Threads::Threads)
 add_library(glissade INTERFACE)
 add_subdirectory(src)
 
-add_subdirectory(apps/glissade)
+if(GLISSADE_BUILD_CLI)
+  add_subdirectory(apps/glissade)
+endif()
+
+if(GLISSADE_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(GLISSADE_BUILD_TESTS)
   enable_testing()
@@ -55,3 +80,12 @@ if(GLISSADE_BUILD_BENCH)
   find_package(benchmark 1.7 REQUIRED)
   add_subdirectory(bench)
 endif()
+
+# The installed package: headers, libraries, glissadeConfig.cmake with the components.
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/glissadeConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/glissadeConfig.cmake
+                              INSTALL_DESTINATION ${GLISSADE_INSTALL_CMAKEDIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/glissadeConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/glissadeConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/glissadeConfigVersion.cmake
+        DESTINATION ${GLISSADE_INSTALL_CMAKEDIR})

@@ -1,23 +1,38 @@
 # Two entry points on a fresh Debian 12 machine (as root):
 #   make demo   install missing packages, build, run the main job
 #   make test   install missing packages, build, run every test
-JOBS    ?= $(shell nproc)
-RELEASE := build/release
+JOBS     ?= $(shell nproc)
+# Debian's Python, whose numpy and pybind11 the packages install (another python3 may come first on PATH).
+PYTHON   ?= /usr/bin/python3
+RELEASE  := build/release
 SANITIZE := build/sanitize
+CORE     := build/core
+VENV     := build/venv
 GLISSADE := $(RELEASE)/apps/glissade/glissade
 
-.PHONY: deps build build-sanitize demo test test-release test-sanitize bench clean
+.PHONY: deps build build-sanitize build-core python demo test test-release test-python test-core test-sanitize bench clean
 
 deps:
 	./scripts/install-deps.sh
 
 build: deps
-	cmake -S . -B $(RELEASE) -DCMAKE_BUILD_TYPE=Release
+	cmake -S . -B $(RELEASE) -DCMAKE_BUILD_TYPE=Release -DGLISSADE_BUILD_PYTHON=ON -DPython3_EXECUTABLE=$(PYTHON)
 	cmake --build $(RELEASE) -j $(JOBS)
 
 build-sanitize: deps
 	cmake -S . -B $(SANITIZE) -DCMAKE_BUILD_TYPE=Debug -DGLISSADE_SANITIZE=ON -DGLISSADE_BUILD_BENCH=OFF
 	cmake --build $(SANITIZE) -j $(JOBS)
+
+# The core component alone: no MuJoCo, no report, no command (what find_package(... core) gives).
+build-core: deps
+	cmake -S . -B $(CORE) -DCMAKE_BUILD_TYPE=Release -DGLISSADE_WITH_MUJOCO=OFF -DGLISSADE_WITH_REPORT=OFF
+	cmake --build $(CORE) -j $(JOBS)
+
+# The Python package as a user installs it: pip in a venv that sees Debian's numpy; the module is
+# built in the release tree (setup.py, GLISSADE_CMAKE_BUILD_DIR).
+python: build
+	$(PYTHON) -m venv --system-site-packages $(VENV)
+	GLISSADE_CMAKE_BUILD_DIR=$(CURDIR)/$(RELEASE) $(VENV)/bin/pip install --no-build-isolation --no-deps --no-index -q .
 
 demo: build
 	$(GLISSADE) optimize scenarios/emerging_gait.yaml --out out/emerging_gait
@@ -25,11 +40,19 @@ demo: build
 test-release: build
 	cd $(RELEASE) && ctest --output-on-failure -j $(JOBS)
 
+# pytest runs from inside the venv directory against the installed copy, not the source tree.
+test-python: python
+	cd $(VENV) && GLISSADE_SOURCE_DIR=$(CURDIR) GLISSADE_CLI=$(CURDIR)/$(GLISSADE) \
+	  bin/python -m pytest -p no:cacheprovider -q $(CURDIR)/tests/python
+
+test-core: build-core
+	cd $(CORE) && ctest --output-on-failure -j $(JOBS)
+
 test-sanitize: build-sanitize
 	cd $(SANITIZE) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS) -L unit
 
-test: test-release test-sanitize
+test: test-release test-python test-core test-sanitize
 
 # Benchmarks are built with -march=native in their own tree.
 bench: deps

@@ -5,15 +5,12 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config
-  libeigen3-dev
-  libmujoco-dev libqhull-dev
-  liburdfdom-dev
-  libyaml-cpp-dev
-  nlohmann-json3-dev
-  libcli11-dev
-  libtbb-dev
-  libgtest-dev libgmock-dev
-  libbenchmark-dev
+  libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev   # the core component
+  libmujoco-dev libqhull-dev                          # the mujoco component
+  libcli11-dev                                        # the glissade command
+  libgtest-dev libgmock-dev libbenchmark-dev          # tests and benchmarks
+  python3-dev pybind11-dev python3-numpy              # the Python module
+  python3-venv python3-setuptools python3-wheel python3-pytest python3-matplotlib  # its install, tests, examples
   chromium
 )
 

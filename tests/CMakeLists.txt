@@ -24,14 +24,34 @@ function(glissade_add_test)
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# glissade_add_cli_test(<glissade_add_test arguments>): a test that runs the built command
+# (GLISSADE_CLI is its path); none without the command.
+function(glissade_add_cli_test)
+  if(NOT GLISSADE_BUILD_CLI)
+    return()
+  endif()
+  cmake_parse_arguments(T "" "NAME" "" ${ARGN})
+  glissade_add_test(${ARGN})
+  if(TARGET ${T_NAME})  # acceptance tests do not exist in sanitizer builds
+    target_compile_definitions(${T_NAME} PRIVATE GLISSADE_CLI="$<TARGET_FILE:glissade_cli>")
+    add_dependencies(${T_NAME} glissade_cli)
+  endif()
+endfunction()
+
 # Test-only helpers (allocation counter, random trees); finite differences live in the library.
 add_library(glissade_testing STATIC support/allocation_counter.cpp support/random_model.cpp
   support/command_runner.cpp support/dome_ground.cpp)
 target_include_directories(glissade_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(glissade_testing PUBLIC glissade_contact GTest::gtest)
 
-foreach(module model dynamics contact stepper problem solver mpc sim io report numerics apps)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
-  endif()
+# The core's tests need the core alone; the others their components (and the command).
+set(test_modules model dynamics contact stepper problem solver io package)
+if(GLISSADE_WITH_MUJOCO)
+  list(APPEND test_modules sim mpc)
+endif()
+if(GLISSADE_BUILD_CLI)
+  list(APPEND test_modules report apps)
+endif()
+foreach(module ${test_modules})
+  add_subdirectory(${module})
 endforeach()

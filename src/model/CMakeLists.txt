@@ -1,3 +1,2 @@
-add_library(glissade_model STATIC model.cpp so3.cpp state.cpp robot_loader.cpp joint_values.cpp)
+add_library(glissade_model STATIC model.cpp so3.cpp state.cpp robot_loader.cpp joint_values.cpp urdf.cpp xml.cpp)
 target_link_libraries(glissade_model PUBLIC glissade_headers glissade_io_base)
-target_link_libraries(glissade_model PRIVATE urdfdom::urdfdom_model)

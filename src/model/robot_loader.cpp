@@ -17,12 +17,11 @@
 #include <vector>
 
 #include <Eigen/Eigenvalues>
-#include <tinyxml.h>  // urdfdom's own XML parser (part of its public interface): file order of joints
-#include <urdf_parser/urdf_parser.h>
 #include <yaml-cpp/yaml.h>
 
 #include "glissade/io/input_error.hpp"
 #include "glissade/io/yaml_reader.hpp"
+#include "urdf.hpp"
 
 namespace glissade {
 
@@ -31,51 +30,20 @@ namespace {
 namespace fs = std::filesystem;
 
 // ---------------------------------------------------------------------------------------------
-// URDF.
+// URDF (urdf.hpp reads it and checks that it is a tree).
 
-struct Urdf {
-  std::string file;                      ///< as resolved from the YAML, for messages
-  urdf::ModelInterfaceSharedPtr model;
-  std::map<std::string, int> jointRank;  ///< position of each <joint> element in the file
+using detail::UrdfJoint;
+using detail::UrdfJointType;
+using detail::UrdfLink;
+using detail::UrdfModel;
+using detail::jointElement;
+using detail::linkElement;
 
-  [[noreturn]] void fail(const std::string& element, const std::string& expected) const {
-    throw InputError(file, element, expected);
-  }
-};
-
-std::string jointElement(const urdf::Joint& j) { return "joint '" + j.name + "'"; }
-std::string linkElement(const std::string& name) { return "link '" + name + "'"; }
-
-Urdf loadUrdf(const YamlReader& yaml, const std::string& relative) {
-  Urdf u;
-  u.file = (fs::path(yaml.file()).parent_path() / relative).string();  // an absolute path stays as is
-  const std::optional<std::string> text = readTextFile(u.file);
-  if (!text) yaml.fail("urdf", "a readable URDF file, relative to the robot YAML (cannot read '" + u.file + "')");
-
-  TiXmlDocument doc;
-  doc.Parse(text->c_str());
-  if (doc.Error())
-    u.fail("", "well-formed XML (line " + std::to_string(doc.ErrorRow()) + ", column " + std::to_string(doc.ErrorCol()) +
-                   ": " + doc.ErrorDesc() + ")");
-  const TiXmlElement* robot = doc.FirstChildElement("robot");
-  if (robot == nullptr) u.fail("", "a <robot> root element");
-  int rank = 0;
-  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j != nullptr; j = j->NextSiblingElement("joint"))
-    if (const char* name = j->Attribute("name")) u.jointRank.emplace(name, rank++);
-
-  try {
-    u.model = urdf::parseURDF(*text);
-  } catch (const std::exception& e) {
-    u.fail("", std::string("a valid URDF (") + e.what() + ")");
-  }
-  if (!u.model) u.fail("", "a valid URDF (urdfdom rejected it; its reason is printed on stderr)");
-  return u;
-}
-
-SE3 toSE3(const urdf::Pose& pose) {
-  const urdf::Rotation& r = pose.rotation;  // urdfdom stores rpy as R = Rz(yaw) Ry(pitch) Rx(roll)
-  return {Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix(),
-          Vec3(pose.position.x, pose.position.y, pose.position.z)};
+UrdfModel loadUrdf(const YamlReader& yaml, const std::string& relative) {
+  const std::string file = (fs::path(yaml.file()).parent_path() / relative).string();  // an absolute path stays as is
+  const std::optional<std::string> text = readTextFile(file);
+  if (!text) yaml.fail("urdf", "a readable URDF file, relative to the robot YAML (cannot read '" + file + "')");
+  return detail::parseUrdf(*text, file);
 }
 
 bool finite(const SE3& X) { return X.R.allFinite() && X.p.allFinite(); }
@@ -85,12 +53,12 @@ double smallestEigenvalue(const Mat3& I) {
 }
 
 /// The link's inertia in its own frame (zero without <inertial>).
-Inertia linkInertia(const Urdf& u, const urdf::Link& link) {
+Inertia linkInertia(const UrdfModel& u, const UrdfLink& link) {
   if (!link.inertial) return {};
-  const urdf::Inertial& in = *link.inertial;
+  const detail::UrdfInertial& in = *link.inertial;
   Mat3 I;
   I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-  const SE3 X = toSE3(in.origin);
+  const SE3 X = in.origin.transform();
   const std::string element = linkElement(link.name);
   if (!std::isfinite(in.mass) || !I.allFinite() || !finite(X)) u.fail(element, "an <inertial> with finite values");
   if (in.mass < 0.0) u.fail(element, "an <inertial> mass >= 0 (got " + formatNumber(in.mass) + " kg)");
@@ -101,7 +69,7 @@ Inertia linkInertia(const Urdf& u, const urdf::Link& link) {
 }
 
 /// A moving body (a link and everything fixed to it) must be a proper rigid body.
-void checkBody(const Urdf& u, const BodySpec& b) {
+void checkBody(const UrdfModel& u, const BodySpec& b) {
   const std::string element = linkElement(b.name);
   const std::string what = " for the moving body made of this link and the links fixed to it";
   if (!(b.inertia.mass > 0.0)) u.fail(element, "a positive mass" + what + " (got " + formatNumber(b.inertia.mass) + " kg)");
@@ -110,49 +78,38 @@ void checkBody(const Urdf& u, const BodySpec& b) {
     u.fail(element, "a positive definite rotational inertia" + what + " (smallest eigenvalue " + formatNumber(lambda) + ")");
 }
 
-SE3 jointOrigin(const Urdf& u, const urdf::Joint& j) {
-  const SE3 X = toSE3(j.parent_to_joint_origin_transform);
-  if (!finite(X)) u.fail(jointElement(j), "an <origin> with finite values");
+SE3 jointOrigin(const UrdfModel& u, const UrdfJoint& j) {
+  const SE3 X = j.origin.transform();
+  if (!finite(X)) u.fail(jointElement(j.name), "an <origin> with finite values");
   return X;
 }
 
-bool isMovingType(int type) {
-  return type == urdf::Joint::REVOLUTE || type == urdf::Joint::CONTINUOUS || type == urdf::Joint::PRISMATIC;
+bool isMovingType(UrdfJointType type) {
+  return type == UrdfJointType::Revolute || type == UrdfJointType::Continuous || type == UrdfJointType::Prismatic;
 }
 
-std::string typeName(int type) {
-  switch (type) {
-    case urdf::Joint::REVOLUTE: return "revolute";
-    case urdf::Joint::CONTINUOUS: return "continuous";
-    case urdf::Joint::PRISMATIC: return "prismatic";
-    case urdf::Joint::FLOATING: return "floating";
-    case urdf::Joint::PLANAR: return "planar";
-    case urdf::Joint::FIXED: return "fixed";
-    default: return "unknown";
-  }
-}
-
-JointType treeJointType(const Urdf& u, const urdf::Joint& j) {
+JointType treeJointType(const UrdfModel& u, const UrdfJoint& j) {
   if (!isMovingType(j.type))
-    u.fail(jointElement(j), "a revolute, continuous, prismatic or fixed joint (got " + typeName(j.type) +
-                                "; only the base is floating)");
-  return j.type == urdf::Joint::PRISMATIC ? JointType::Prismatic : JointType::Revolute;
+    u.fail(jointElement(j.name), std::string("a revolute, continuous, prismatic or fixed joint (got ") + toString(j.type) +
+                                     "; only the base is floating)");
+  return j.type == UrdfJointType::Prismatic ? JointType::Prismatic : JointType::Revolute;
 }
 
-Vec3 jointAxis(const Urdf& u, const urdf::Joint& j) {
-  const Vec3 a(j.axis.x, j.axis.y, j.axis.z);
-  if (!a.allFinite() || !(a.norm() > 1e-12)) u.fail(jointElement(j), "a non-zero finite <axis>");
+Vec3 jointAxis(const UrdfModel& u, const UrdfJoint& j) {
+  const Vec3 a = j.axis;
+  if (!a.allFinite() || !(a.norm() > 1e-12)) u.fail(jointElement(j.name), "a non-zero finite <axis>");
   return a.normalized();
 }
 
 /// Position limits [lower, upper]: +-infinity for continuous joints.
-std::pair<double, double> positionLimits(const Urdf& u, const urdf::Joint& j) {
-  if (j.type == urdf::Joint::CONTINUOUS)
+std::pair<double, double> positionLimits(const UrdfModel& u, const UrdfJoint& j) {
+  if (j.type == UrdfJointType::Continuous)
     return {-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
-  if (!j.limits) u.fail(jointElement(j), "a <limit> element");
-  if (!(j.limits->lower <= j.limits->upper))
-    u.fail(jointElement(j), "<limit> lower <= upper (got " + formatNumber(j.limits->lower) + " > " + formatNumber(j.limits->upper) + ")");
-  return {j.limits->lower, j.limits->upper};
+  if (!j.limits) u.fail(jointElement(j.name), "a <limit> element");
+  const auto [lower, upper] = *j.limits;
+  if (!(lower <= upper))
+    u.fail(jointElement(j.name), "<limit> lower <= upper (got " + formatNumber(lower) + " > " + formatNumber(upper) + ")");
+  return {lower, upper};
 }
 
 SE3 jointMotion(JointType type, const Vec3& axis, double value) {
@@ -181,68 +138,75 @@ struct Tree {
 
 class TreeBuilder {
  public:
-  TreeBuilder(const Urdf& urdf, const std::vector<LockedJoint>& locked) : urdf_(urdf), locked_(locked) {}
+  TreeBuilder(const UrdfModel& urdf, const std::vector<LockedJoint>& locked) : urdf_(urdf), locked_(locked) {}
 
-  Tree build(const urdf::Link& base) {
+  /// The links in depth-first pre-order from the base, the child joints of a link in file order
+  /// (an explicit stack: the depth of the tree does not reach the call stack).
+  Tree build(int base) {
     BodySpec root;
-    root.name = base.name;
+    root.name = urdf_.links[base].name;
     tree_.bodies.push_back(std::move(root));
-    addLink(base, 0, SE3::Identity());
+    struct Visit {
+      int link;
+      int body;   // the body the link belongs to; the parent body when `joint` makes a new one
+      SE3 X;      // the link's frame in that body's frame; the joint placement for a new body
+      int joint;  // a moving joint whose child starts a new body, or -1
+    };
+    std::vector<Visit> stack = {{base, 0, SE3::Identity(), -1}};
+    std::vector<Visit> children;
+    while (!stack.empty()) {
+      Visit v = stack.back();
+      stack.pop_back();
+      const UrdfLink& link = urdf_.links[v.link];
+      if (v.joint >= 0) {  // bodies are numbered in the order they are visited: depth-first pre-order
+        const UrdfJoint& joint = urdf_.joints[v.joint];
+        const auto [lower, upper] = positionLimits(urdf_, joint);
+        BodySpec b;
+        b.name = link.name;
+        b.parent = v.body;
+        b.jointName = joint.name;
+        b.jointType = treeJointType(urdf_, joint);
+        b.axis = jointAxis(urdf_, joint);
+        b.placement = v.X;
+        tree_.bodies.push_back(std::move(b));
+        tree_.lower.push_back(lower);
+        tree_.upper.push_back(upper);
+        v.body = static_cast<int>(tree_.bodies.size()) - 1;
+        v.X = SE3::Identity();
+      }
+      tree_.links[link.name] = {v.body, v.X};
+      tree_.bodies[v.body].inertia = tree_.bodies[v.body].inertia.merged(linkInertia(urdf_, link).transformed(v.X));
+      children.clear();
+      for (const int k : link.childJoints) {
+        const UrdfJoint& joint = urdf_.joints[k];
+        const SE3 origin = v.X * jointOrigin(urdf_, joint);
+        if (joint.type == UrdfJointType::Fixed) {
+          children.push_back({joint.child, v.body, origin, -1});
+          continue;
+        }
+        const JointType type = treeJointType(urdf_, joint);
+        const Vec3 axis = jointAxis(urdf_, joint);
+        if (const LockedJoint* lock = findLocked(joint.name)) {
+          children.push_back({joint.child, v.body, origin * jointMotion(type, axis, lock->value), -1});
+          continue;
+        }
+        if (joint.mimic) urdf_.fail(jointElement(joint.name), "an independent joint (mimic joints are not supported; lock it)");
+        children.push_back({joint.child, v.body, origin, k});
+      }
+      for (auto c = children.rbegin(); c != children.rend(); ++c) stack.push_back(*c);  // visited in file order
+    }
     for (const BodySpec& b : tree_.bodies) checkBody(urdf_, b);
     return std::move(tree_);
   }
 
  private:
-  /// Adds `link` (frame X in body `body`) and its subtree.
-  void addLink(const urdf::Link& link, int body, const SE3& X) {
-    tree_.links[link.name] = {body, X};
-    tree_.bodies[body].inertia = tree_.bodies[body].inertia.merged(linkInertia(urdf_, link).transformed(X));
-    for (const urdf::JointSharedPtr& joint : childJointsInFileOrder(link)) {
-      const urdf::Link& child = *urdf_.model->getLink(joint->child_link_name);
-      const SE3 origin = X * jointOrigin(urdf_, *joint);
-      if (joint->type == urdf::Joint::FIXED) {
-        addLink(child, body, origin);
-        continue;
-      }
-      const JointType type = treeJointType(urdf_, *joint);
-      const Vec3 axis = jointAxis(urdf_, *joint);
-      if (const LockedJoint* lock = findLocked(joint->name)) {
-        addLink(child, body, origin * jointMotion(type, axis, lock->value));
-        continue;
-      }
-      if (joint->mimic) urdf_.fail(jointElement(*joint), "an independent joint (mimic joints are not supported; lock it)");
-      const auto [lower, upper] = positionLimits(urdf_, *joint);
-      BodySpec b;
-      b.name = child.name;
-      b.parent = body;
-      b.jointName = joint->name;
-      b.jointType = type;
-      b.axis = axis;
-      b.placement = origin;
-      tree_.bodies.push_back(std::move(b));
-      tree_.lower.push_back(lower);
-      tree_.upper.push_back(upper);
-      addLink(child, static_cast<int>(tree_.bodies.size()) - 1, SE3::Identity());
-    }
-  }
-
-  std::vector<urdf::JointSharedPtr> childJointsInFileOrder(const urdf::Link& link) const {
-    std::vector<urdf::JointSharedPtr> joints = link.child_joints;  // urdfdom sorts them by name
-    auto rank = [this](const urdf::JointSharedPtr& j) {
-      const auto it = urdf_.jointRank.find(j->name);
-      return it == urdf_.jointRank.end() ? std::numeric_limits<int>::max() : it->second;
-    };
-    std::stable_sort(joints.begin(), joints.end(), [&](const auto& a, const auto& b) { return rank(a) < rank(b); });
-    return joints;
-  }
-
   const LockedJoint* findLocked(const std::string& name) const {
     for (const LockedJoint& l : locked_)
       if (l.name == name) return &l;
     return nullptr;
   }
 
-  const Urdf& urdf_;
+  const UrdfModel& urdf_;
   const std::vector<LockedJoint>& locked_;
   Tree tree_;
 };
@@ -250,28 +214,29 @@ class TreeBuilder {
 // ---------------------------------------------------------------------------------------------
 // The robot YAML sections.
 
-urdf::LinkConstSharedPtr baseLink(const YamlReader& yaml, const Urdf& u, const std::string& name) {
-  const urdf::LinkConstSharedPtr link = u.model->getLink(name);
-  if (!link) yaml.fail("base", "a link of the URDF '" + u.file + "' (no link named '" + name + "')");
-  if (link->parent_joint)
-    yaml.fail("base", "the root link of the URDF '" + u.file + "', '" + u.model->getRoot()->name + "' ('" + name +
-                          "' hangs from joint '" + link->parent_joint->name + "')");
+int baseLink(const YamlReader& yaml, const UrdfModel& u, const std::string& name) {
+  const int link = u.linkIndex(name);
+  if (link < 0) yaml.fail("base", "a link of the URDF '" + u.file + "' (no link named '" + name + "')");
+  if (link != u.root)
+    yaml.fail("base", "the root link of the URDF '" + u.file + "', '" + u.links[u.root].name + "' ('" + name +
+                          "' hangs from joint '" + u.joints[u.links[link].parentJoint].name + "')");
   return link;
 }
 
-std::vector<LockedJoint> lockedJoints(const YamlReader& yaml, const Urdf& u, const YAML::Node& node) {
+std::vector<LockedJoint> lockedJoints(const YamlReader& yaml, const UrdfModel& u, const YAML::Node& node) {
   std::vector<LockedJoint> locked;
   if (!node.IsDefined()) return locked;
   for (const auto& [name, value] : yaml.entries(node, "locked_joints")) {
     const std::string key = joinKey("locked_joints", name);
-    const urdf::JointConstSharedPtr j = u.model->getJoint(name);
-    if (!j) yaml.fail(key, "a joint of the URDF '" + u.file + "' (no joint named '" + name + "')");
-    if (!isMovingType(j->type))
-      yaml.fail(key, "a revolute, continuous or prismatic joint to lock (got a " + typeName(j->type) + " joint)");
+    const int index = u.jointIndex(name);
+    if (index < 0) yaml.fail(key, "a joint of the URDF '" + u.file + "' (no joint named '" + name + "')");
+    const UrdfJoint& j = u.joints[index];
+    if (!isMovingType(j.type))
+      yaml.fail(key, std::string("a revolute, continuous or prismatic joint to lock (got a ") + toString(j.type) + " joint)");
     const double q = yaml.number(value, key);
-    if (j->type != urdf::Joint::CONTINUOUS && j->limits && !(q >= j->limits->lower && q <= j->limits->upper))
-      yaml.fail(key, "a value within the joint limits [" + formatNumber(j->limits->lower) + ", " + formatNumber(j->limits->upper) +
-                         "] (got " + formatNumber(q) + ")");
+    if (j.type != UrdfJointType::Continuous && j.limits && !(q >= j.limits->first && q <= j.limits->second))
+      yaml.fail(key, "a value within the joint limits [" + formatNumber(j.limits->first) + ", " +
+                         formatNumber(j.limits->second) + "] (got " + formatNumber(q) + ")");
     locked.push_back({name, q});
   }
   return locked;
@@ -289,17 +254,17 @@ std::vector<std::string> jointNames(const Tree& tree) {
 }
 
 /// Index of `name` among the tree joints; otherwise fails with why `name` is not one.
-int treeJoint(const YamlReader& yaml, const Urdf& u, const std::vector<std::string>& joints,
+int treeJoint(const YamlReader& yaml, const UrdfModel& u, const std::vector<std::string>& joints,
               const std::vector<LockedJoint>& locked, const std::string& key, const std::string& name) {
   const auto it = std::find(joints.begin(), joints.end(), name);
   if (it != joints.end()) return static_cast<int>(it - joints.begin());
   if (isLocked(locked, name)) yaml.fail(key, "a moving joint ('" + name + "' is locked in locked_joints)");
-  if (u.model->getJoint(name)) yaml.fail(key, "a moving joint ('" + name + "' is a fixed joint)");
+  if (u.jointIndex(name) >= 0) yaml.fail(key, "a moving joint ('" + name + "' is a fixed joint)");
   yaml.fail(key, "a moving joint of the URDF '" + u.file + "' (unknown joint '" + name + "')");
 }
 
 /// Appends the contact points listed under `section` ("feet" or "contacts") to `out`.
-void contactPoints(const YamlReader& yaml, const Urdf& u, const Tree& tree, const YAML::Node& node, const char* section,
+void contactPoints(const YamlReader& yaml, const UrdfModel& u, const Tree& tree, const YAML::Node& node, const char* section,
                    std::vector<ContactPoint>& out) {
   if (!node.IsSequence() || node.size() == 0)
     yaml.fail(section, "a non-empty list of contact points" + YamlReader::found(node));
@@ -326,7 +291,7 @@ void contactPoints(const YamlReader& yaml, const Urdf& u, const Tree& tree, cons
 }
 
 /// effort_limit / velocity_limit: one positive number, or a mapping joint -> positive number.
-Eigen::VectorXd perJointLimit(const YamlReader& yaml, const Urdf& u, const std::vector<std::string>& joints,
+Eigen::VectorXd perJointLimit(const YamlReader& yaml, const UrdfModel& u, const std::vector<std::string>& joints,
                               const std::vector<LockedJoint>& locked, const YAML::Node& node, const std::string& key) {
   const int n = static_cast<int>(joints.size());
   if (node.IsScalar()) return Eigen::VectorXd::Constant(n, yaml.positive(node, key));
@@ -343,7 +308,7 @@ Eigen::VectorXd perJointLimit(const YamlReader& yaml, const Urdf& u, const std::
   return limit;
 }
 
-Eigen::VectorXd nominal(const YamlReader& yaml, const Urdf& u, const Tree& tree, const std::vector<std::string>& joints,
+Eigen::VectorXd nominal(const YamlReader& yaml, const UrdfModel& u, const Tree& tree, const std::vector<std::string>& joints,
                         const std::vector<LockedJoint>& locked, const YAML::Node& node) {
   const std::string key = "nominal";
   yaml.checkKeys(node, key, {"base_position", "base_orientation", "joints"});
@@ -390,11 +355,11 @@ Model loadRobot(const std::string& yamlPath) {
                  {"name", "urdf", "base", "feet", "contacts", "nominal", "effort_limit", "velocity_limit", "locked_joints"});
   ModelSpec spec;
   spec.name = yaml.string(yaml.required(root, "", "name"), "name");
-  const Urdf u = loadUrdf(yaml, yaml.string(yaml.required(root, "", "urdf"), "urdf"));
-  const urdf::LinkConstSharedPtr base = baseLink(yaml, u, yaml.string(yaml.required(root, "", "base"), "base"));
+  const UrdfModel u = loadUrdf(yaml, yaml.string(yaml.required(root, "", "urdf"), "urdf"));
+  const int base = baseLink(yaml, u, yaml.string(yaml.required(root, "", "base"), "base"));
   spec.locked = lockedJoints(yaml, u, root["locked_joints"]);
 
-  Tree tree = TreeBuilder(u, spec.locked).build(*base);
+  Tree tree = TreeBuilder(u, spec.locked).build(base);
   const std::vector<std::string> joints = jointNames(tree);
   if (!root["feet"] && !root["contacts"]) yaml.fail("feet", "a list of contact points (feet and/or contacts)");
   if (root["feet"]) contactPoints(yaml, u, tree, root["feet"], "feet", spec.contacts);

@@ -111,10 +111,12 @@ class MjcfWriter {
         << "\" noslip_iterations=\"" << options_.noslipIterations << "\"/>\n"
         << "  <worldbody>\n";
     const std::vector<GroundPlane>& planes = options_.ground.planes;
-    for (std::size_t i = 0; i < planes.size(); ++i)
-      os_ << "    <geom name=\"ground" << (i == 0 ? std::string() : "_" + std::to_string(i))
-          << "\" type=\"plane\" size=\"0 0 1\" pos=\"" << text(planes[i].point) << "\" zaxis=\"" << text(planes[i].normal)
+    for (std::size_t i = 0; i < planes.size(); ++i) {
+      os_ << "    <geom name=\"ground";
+      if (i > 0) os_ << '_' << i;
+      os_ << "\" type=\"plane\" size=\"0 0 1\" pos=\"" << text(planes[i].point) << "\" zaxis=\"" << text(planes[i].normal)
           << "\" contype=\"0\" conaffinity=\"1\"" << contact_ << "/>\n";
+    }
     body(0, 2);
     os_ << "  </worldbody>\n  <actuator>\n";
     for (const std::string& joint : model_.jointNames())

@@ -175,8 +175,8 @@ TEST(HopperModel, Everything) {
 // The fixture robot tests/model/data/leg.urdf.
 
 TEST(LoadRobot, BodyOrderFollowsTheFile) {
-  // urdfdom lists children by joint name (base_to_mount -> hip ... before tail); the file has
-  // the tail first.
+  // Sorted by joint name (as urdfdom and Pinocchio list children) base_to_mount -> hip would come
+  // before tail; the file has the tail first.
   const Model m = loadRobot(fixture("leg.yaml"));
   EXPECT_THAT(m.jointNames(), ::testing::ElementsAre("tail", "hip", "knee", "slide"));
   EXPECT_EQ(m.nq(), 11);

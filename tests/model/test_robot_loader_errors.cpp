@@ -1,7 +1,10 @@
 // loadRobot on bad input: every case throws glissade::InputError whose message names the file,
-// the YAML key or URDF element, and what was expected. One fixture per case in tests/model/data.
+// the YAML key or URDF element, and what was expected. One fixture per case in tests/model/data,
+// and URDF documents written by the tests.
 #include <cctype>
+#include <fstream>
 #include <ostream>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -78,8 +81,8 @@ const BadInput kYamlCases[] = {
 
 const BadInput kUrdfCases[] = {
   {"bad_xml.yaml", "bad_xml.urdf", "", "well-formed XML (line "},
-  {"bad_urdf_semantics.yaml", "bad_urdf_semantics.urdf", "", "a valid URDF"},
-  {"bad_joint_type.yaml", "bad_joint_type.urdf", "", "a valid URDF"},
+  {"bad_urdf_semantics.yaml", "bad_urdf_semantics.urdf", "joint 'j'", "a child link that exists (no link named 'nowhere')"},
+  {"bad_joint_type.yaml", "bad_joint_type.urdf", "joint 'j'", "a URDF joint type: revolute, continuous, prismatic, fixed, floating or planar (got 'ball')"},
   {"bad_floating.yaml", "bad_floating.urdf", "joint 'j'", "(got floating; only the base is floating)"},
   {"bad_planar.yaml", "bad_planar.urdf", "joint 'j'", "(got planar"},
   {"bad_negative_mass.yaml", "bad_negative_mass.urdf", "link 'arm'", "mass >= 0 (got -0.5 kg)"},
@@ -102,6 +105,105 @@ std::string caseName(const ::testing::TestParamInfo<BadInput>& info) {
 
 INSTANTIATE_TEST_SUITE_P(Yaml, BadRobotInput, ::testing::ValuesIn(kYamlCases), caseName);
 INSTANTIATE_TEST_SUITE_P(Urdf, BadRobotInput, ::testing::ValuesIn(kUrdfCases), caseName);
+
+// URDF graphs that are not a tree hanging from one root, and documents the reader refuses, made
+// from the arm of the fixtures (tests/model/data/bad_xml.yaml's robot, a base and an arm).
+struct BadUrdf {
+  const char* name;
+  std::string body;      ///< everything inside <robot>
+  const char* element;   ///< InputError::key()
+  const char* expected;  ///< part of InputError::expected()
+};
+
+std::string link(const std::string& name) {
+  return "<link name=\"" + name + "\"><inertial><mass value=\"1\"/><inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" "
+         "iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"/></inertial></link>\n";
+}
+std::string joint(const std::string& name, const std::string& parent, const std::string& child) {
+  return "<joint name=\"" + name + "\" type=\"revolute\"><parent link=\"" + parent + "\"/><child link=\"" + child +
+         "\"/><axis xyz=\"0 1 0\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>\n";
+}
+
+class BadUrdfGraph : public ::testing::TestWithParam<BadUrdf> {};
+
+TEST_P(BadUrdfGraph, IsRejectedNamingTheElement) {
+  const BadUrdf& c = GetParam();
+  const std::string dir = ::testing::TempDir();
+  const std::string urdf = dir + c.name + ".urdf", yaml = dir + c.name + ".yaml";
+  std::ofstream(urdf) << "<?xml version=\"1.0\"?>\n<robot name=\"arm\">\n" << c.body << "</robot>\n";
+  std::ofstream(yaml) << "name: arm\nurdf: " << urdf << "\nbase: base\nfeet:\n  - {name: tip, link: arm, radius: 0.01}\n"
+                      << "nominal: {base_position: [0, 0, 1], joints: {j: 0.0}}\neffort_limit: 1\nvelocity_limit: 1\n";
+  try {
+    loadRobot(yaml);
+    FAIL() << "no exception for " << c.name;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), urdf) << e.what();
+    EXPECT_EQ(e.key(), c.element) << e.what();
+    EXPECT_NE(e.expected().find(c.expected), std::string::npos) << e.what();
+  }
+}
+
+const BadUrdf kGraphCases[] = {
+  {"two_parents", link("base") + link("arm") + link("other") + joint("j", "base", "arm") + joint("k", "other", "arm"),
+   "link 'arm'", "a link with one parent joint (joints 'j' and 'k' both have it as child)"},
+  {"two_roots", link("base") + link("arm") + link("loose") + joint("j", "base", "arm"), "",
+   "one root (links 'base' and 'loose' have no parent joint)"},
+  {"detached_cycle", link("base") + link("arm") + link("a") + link("b") + joint("j", "base", "arm") + joint("k", "a", "b") +
+   joint("l", "b", "a"), "link 'a'", "hangs from the root link 'base'"},
+  {"cycle_everywhere", link("base") + link("arm") + joint("j", "base", "arm") + joint("k", "arm", "base"), "",
+   "every link has a parent joint"},
+  {"self_joint", link("base") + link("arm") + joint("j", "base", "base"), "joint 'j'", "two different links"},
+  {"duplicate_link", link("base") + link("arm") + link("arm") + joint("j", "base", "arm"), "link 'arm'", "a unique link name"},
+  {"duplicate_joint", link("base") + link("arm") + link("c") + joint("j", "base", "arm") + joint("j", "arm", "c"), "joint 'j'",
+   "a unique joint name"},
+  {"bad_number", link("base") + "<link name=\"arm\"><inertial><mass value=\"1,5\"/><inertia ixx=\"1\" ixy=\"0\" "
+   "ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial></link>" + joint("j", "base", "arm"), "link 'arm'",
+   "a number in value=\"1,5\" of <mass> (line"},
+  {"bad_vector", link("base") + link("arm") + "<joint name=\"j\" type=\"revolute\"><parent link=\"base\"/><child "
+   "link=\"arm\"/><axis xyz=\"0 1\"/><limit lower=\"-1\" upper=\"1\"/></joint>", "joint 'j'", "three numbers in xyz=\"0 1\""},
+  {"no_parent_element", link("base") + link("arm") + "<joint name=\"j\" type=\"fixed\"><child link=\"arm\"/></joint>",
+   "joint 'j'", "a <parent link=...>"},
+  {"unclosed", link("base") + "<link name=\"arm\">", "", "well-formed XML (line"},
+  {"mismatched", link("base") + "<link name=\"arm\"></joint>", "", "expected </link> (got </joint>)"},
+  {"duplicate_attribute", link("base") + "<link name=\"arm\" name=\"b\"/>", "", "attribute 'name' once"},
+  {"unknown_entity", link("base") + "<link name=\"a&nbsp;\"/>", "", "a known entity"},
+};
+
+INSTANTIATE_TEST_SUITE_P(Urdf, BadUrdfGraph, ::testing::ValuesIn(kGraphCases),
+                         [](const ::testing::TestParamInfo<BadUrdf>& info) { return std::string(info.param.name); });
+
+// Depth and size the input controls never reach the call stack: a chain of 20000 links loads
+// (its joints locked: the model is one body), and elements nested 300 deep are refused cleanly.
+TEST(UrdfReader, LongChainsAndDeepNesting) {
+  const std::string dir = ::testing::TempDir();
+  std::string body = link("base") + link("arm") + joint("j", "base", "arm");
+  std::string locked;
+  for (int i = 0; i < 20000; ++i) {
+    std::ostringstream element;  // (streamed: GCC 12 warns falsely on long chains of string +)
+    element << "<link name=\"c" << i << "\"/><joint name=\"f" << i << "\" type=\"fixed\"><parent link=\"";
+    if (i == 0) element << "arm";
+    else element << "c" << i - 1;
+    element << "\"/><child link=\"c" << i << "\"/><origin xyz=\"0 0 -0.0001\"/></joint>\n";
+    body += element.str();
+  }
+  const std::string urdf = dir + "chain.urdf", yaml = dir + "chain.yaml";
+  std::ofstream(urdf) << "<robot name=\"chain\">" << body << "</robot>";
+  std::ofstream(yaml) << "name: chain\nurdf: " << urdf << "\nbase: base\nfeet:\n  - {name: tip, link: c19999, radius: 0.01}\n"
+                      << "nominal: {base_position: [0, 0, 3], joints: {j: 0.0}}\neffort_limit: 1\nvelocity_limit: 1\n";
+  const Model m = loadRobot(yaml);
+  EXPECT_EQ(m.nbodies(), 2);
+  EXPECT_NEAR(m.contact(0).offset.z(), -2.0, 1e-9);
+  std::string deep = link("base");
+  for (int i = 0; i < 300; ++i) deep += "<x>";
+  for (int i = 0; i < 300; ++i) deep += "</x>";
+  std::ofstream(urdf) << "<robot name=\"chain\">" << deep << "</robot>";
+  try {
+    loadRobot(yaml);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(e.expected().find("nested at most 256 deep"), std::string::npos) << e.what();
+  }
+}
 
 TEST(BadRobotInputFile, DirectoryIsNotAReadableFile) {
   try {

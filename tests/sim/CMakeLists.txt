@@ -4,20 +4,12 @@ glissade_add_test(NAME test_sim_check_model SOURCES test_check_model.cpp
   LIBS glissade_sim glissade_dynamics_fixture nlohmann_json::nlohmann_json)
 
 # Runs the built command-line tool.
-glissade_add_test(NAME test_sim_check_model_cli SOURCES test_check_model_cli.cpp
+glissade_add_cli_test(NAME test_sim_check_model_cli SOURCES test_check_model_cli.cpp
   LIBS nlohmann_json::nlohmann_json)
-target_compile_definitions(test_sim_check_model_cli PRIVATE GLISSADE_CLI="$<TARGET_FILE:glissade_cli>")
-add_dependencies(test_sim_check_model_cli glissade_cli)
 
 # Tracking (sim/tracking.hpp): the library, the `glissade track` command and Table I (the last two
 # run the built tool; Table I optimizes the paper's scenarios, so it is an acceptance test).
 glissade_add_test(NAME test_sim_tracking SOURCES test_tracking.cpp LIBS glissade_sim glissade_problem)
-glissade_add_test(NAME test_sim_track_cli SOURCES test_track_cli.cpp LIBS nlohmann_json::nlohmann_json)
-glissade_add_test(NAME test_sim_table1 SOURCES test_table1.cpp LIBS nlohmann_json::nlohmann_json
+glissade_add_cli_test(NAME test_sim_track_cli SOURCES test_track_cli.cpp LIBS nlohmann_json::nlohmann_json)
+glissade_add_cli_test(NAME test_sim_table1 SOURCES test_table1.cpp LIBS nlohmann_json::nlohmann_json
   LABELS acceptance TIMEOUT 3600)
-foreach(cli_test test_sim_track_cli test_sim_table1)
-  if(TARGET ${cli_test})  # acceptance tests do not exist in sanitizer builds
-    target_compile_definitions(${cli_test} PRIVATE GLISSADE_CLI="$<TARGET_FILE:glissade_cli>")
-    add_dependencies(${cli_test} glissade_cli)
-  endif()
-endforeach()

@@ -47,8 +47,10 @@
 //    a positive mass and a symmetric positive definite rotational inertia after merging.
 //  - the base link must be the root of the URDF tree (the whole tree is the model).
 //  - body order: depth-first, the children of a link in the order their joints appear in the
-//    URDF file. (Pinocchio visits children in urdfdom's order, i.e. sorted by joint name; the two
-//    orders agree when joints are written in name order, as in models/anymal.)
+//    URDF file. (Pinocchio, through urdfdom, visits children sorted by joint name; the two orders
+//    agree when joints are written in name order, as in models/anymal.)
+//  - the URDF is read by glissade's own strict reader (src/model/urdf.hpp): well-formed XML and a
+//    tree of links, checked before anything is built.
 //
 // Errors: every problem with the files throws glissade::InputError naming the file (the YAML
 // file, or the URDF file for problems inside it), the YAML key (dotted: `feet[2].radius`,
