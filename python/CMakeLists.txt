@@ -13,13 +13,14 @@ endif()
 pybind11_add_module(_glissade ${sources})
 target_link_libraries(_glissade PRIVATE glissade nlohmann_json::nlohmann_json)
 target_compile_definitions(_glissade PRIVATE
-  GLISSADE_WITH_MUJOCO=$<BOOL:${GLISSADE_WITH_MUJOCO}> GLISSADE_WITH_REPORT=$<BOOL:${GLISSADE_WITH_REPORT}>)
+  GLISSADE_WITH_MUJOCO=$<BOOL:${GLISSADE_WITH_MUJOCO}> GLISSADE_WITH_REPORT=$<BOOL:${GLISSADE_WITH_REPORT}>
+  GLISSADE_VERSION="${PROJECT_VERSION}")
 # The package as it is installed: glissade/ with the module next to its Python files.
 set_target_properties(_glissade PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/glissade)
 # The build tree's python/ is the package too (PYTHONPATH=build/python): its Python files, and the
 # type stubs generated from the built module (setup.py installs them with it).
 set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/glissade)
-set(package_sources glissade/__init__.py glissade/report.py glissade/py.typed)
+set(package_sources glissade/__init__.py glissade/report.py glissade/batch.py glissade/py.typed)
 add_custom_command(OUTPUT ${package_dir}/_glissade.pyi
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${package_sources} ${package_dir}
   COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}

@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev          # tests and benchmarks
   python3-dev pybind11-dev python3-numpy              # the Python module
   python3-venv python3-setuptools python3-wheel python3-pytest python3-matplotlib  # its install, tests, examples
+  python3-distributed python3-zarr python3-xarray python3-pandas python3-tqdm python3-yaml  # glissade.batch
   chromium
 )
 

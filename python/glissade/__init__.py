@@ -19,6 +19,8 @@ from glissade._glissade import Model, OptimizationOutcome, Plan, Scenario, Stepp
 
 from glissade.report import Report
 
+__version__: str = _glissade.__version__
+
 __all__ = [name for name in dir(_glissade) if not name.startswith("_")] + ["Report"]
 
 

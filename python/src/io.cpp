@@ -8,6 +8,7 @@
 #include "glissade/io/optimization.hpp"
 #include "glissade/io/plan_io.hpp"
 #include "glissade/io/scenario.hpp"
+#include "glissade/io/sweep.hpp"
 
 namespace glissade::python {
 
@@ -90,6 +91,12 @@ void bindIo(py::module_& m) {
       .def_readwrite("initial_guess", &Scenario::initialGuess)
       .def_readwrite("costs", &Scenario::costs)
       .def_readwrite("solver", &Scenario::solver);
+
+  m.def("parse_sweep_axis", [](const std::string& text) {
+    const SweepAxis axis = parseSweepAxis(text);
+    return std::make_pair(axis.key, axis.values);
+  }, py::arg("text"),
+     "'key=v1,v2,...' (glissade sweep --set) as (key, [YAML values]); commas inside brackets are kept. Raises InputError.");
 
   m.def("load_scenario", [](const std::string& path, const py::object& overrides) {
     return loadScenario(path, overridesOf(overrides));

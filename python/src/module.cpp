@@ -61,6 +61,7 @@ PYBIND11_MODULE(_glissade, m) {
 #if GLISSADE_WITH_REPORT
   bindReport(m);
 #endif
+  m.attr("__version__") = GLISSADE_VERSION;
   m.attr("with_mujoco") = bool(GLISSADE_WITH_MUJOCO);
   m.attr("with_report") = bool(GLISSADE_WITH_REPORT);
 #ifdef NDEBUG

@@ -82,3 +82,16 @@ def test_every_public_function_and_member_is_exercised_by_a_test():
         if inspect.isclass(member):
             absent = sorted(m for m in public_members(member) if not re.search(r"\." + m + r"\b", sources))
             assert not absent, (name, absent)
+
+
+def test_the_batch_module_is_documented_and_tested():
+    import glissade.batch as batch
+    sources = "\n".join(p.read_text(encoding="utf-8") for p in HERE.glob("test_*.py"))
+    for name in batch.__all__:
+        member = getattr(batch, name)
+        if callable(member):
+            assert (member.__doc__ or "").strip(), name
+        assert re.search(r"\bbatch\." + name + r"\b", sources), name
+        if inspect.isclass(member):
+            absent = sorted(m for m in public_members(member) if not re.search(r"\." + m + r"\b", sources))
+            assert not absent, (name, absent)

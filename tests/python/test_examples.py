@@ -37,3 +37,13 @@ def test_step_loop_reproduces_the_command_plan(cli, tmp_path):
     out = run_example("step_loop.py", scenario_file("emerging_gait"), tmp_path / "plan" / "plan.json", cwd=tmp_path)
     assert "200 steps of 0.01 s: largest difference from the plan 0\n" in out
     assert len(re.findall(r"^\s*(LF|LH|RF|RH) [#.]+$", out, re.M)) == 4
+
+
+def test_friction_dataset_makes_the_figure_from_the_dataset(tmp_path):
+    args = ("--iterations", "3", "--horizon", "0.3", "--dataset", "grid.zarr", "--out", "grid.png")
+    out = run_example("friction_dataset.py", *args, cwd=tmp_path)
+    assert "16 runs stored, 0 already in grid.zarr" in out
+    assert len(re.findall(r"^goal 0\.[2-5] m  mu [01]\.\d  ok ", out, re.M)) == 16
+    assert (tmp_path / "grid.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    again = run_example("friction_dataset.py", *args, cwd=tmp_path)
+    assert "0 runs stored, 16 already in grid.zarr" in again
