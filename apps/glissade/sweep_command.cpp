@@ -80,8 +80,8 @@ Command addSweep(CLI::App& app) {
             options.threadsPerJob = 1;
             const auto rows = runSweep(args->scenario, axes, args->out, options, [](const SweepRow& r) {
               const PlanMetrics& m = r.metrics;
-              if (!r.error.empty())
-                std::printf("%-40s %s\n", r.label.c_str(), r.error.c_str());
+              if (!r.error.empty() || !r.failure.empty())
+                std::printf("%-40s %s\n", r.label.c_str(), (r.error + r.failure).c_str());
               else
                 std::printf("%-40s %-22s it %4d  dx %.3f dy %.3f yaw %6.1f  lift-offs %2zu  slip %.3f  %.1f s\n",
                             r.label.c_str(), r.status.c_str(), r.iterations, m.baseDisplacement.x(), m.baseDisplacement.y(),
@@ -90,9 +90,13 @@ Command addSweep(CLI::App& app) {
             });
             writeSweepTable(args->out, rows);
             std::printf("wrote %s/sweep.csv and %s/sweep.json\n", args->out.c_str(), args->out.c_str());
-            for (const SweepRow& r : rows)
-              if (!r.error.empty()) return 2;
-            return 0;
+            int code = 0;
+            for (const SweepRow& r : rows) {
+              if (!r.error.empty()) code = 2;
+              if (!r.failure.empty() && code == 0) code = 1;
+            }
+            if (code != 0) std::fprintf(stderr, "error: %s\n", code == 2 ? "some runs had bad input (listed above)" : "some runs failed (listed above)");
+            return code;
           }};
 }
 

@@ -182,7 +182,8 @@ void applyOverride(const YamlReader& y, YAML::Node root, const ScenarioOverride&
   // A numeric part indexes a list entry that exists (costs.references.0.weight).
   auto listIndex = [&](const YAML::Node& node, const std::string& part) -> int {
     if (!node.IsSequence()) return -1;
-    if (part.empty() || part.find_first_not_of("0123456789") != std::string::npos || std::stoul(part) >= node.size())
+    if (part.empty() || part.find_first_not_of("0123456789") != std::string::npos || part.size() > 9 ||
+        std::stoul(part) >= node.size())
       y.fail(o.first, "an index below " + std::to_string(node.size()) + " into the list '" + part + "' refers to");
     return std::stoi(part);
   };

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <filesystem>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -60,8 +61,27 @@ std::string labelOf(const std::vector<ScenarioOverride>& overrides) {
     label += key + "=" + value;
   }
   for (char& ch : label)
-    if (ch == '/' || ch == ' ' || ch == '[' || ch == ']' || ch == '{' || ch == '}' || ch == ':') ch = '_';
+    if (ch == '/' || ch == ' ' || ch == '[' || ch == ']' || ch == '{' || ch == '}' || ch == ':' || ch == '~' || ch == '\\' ||
+        static_cast<unsigned char>(ch) < 0x20)
+      ch = '_';
   return label.empty() ? "base" : label;
+}
+
+// The runs' directory names: their labels, made unique and at most kMaxLabelBytes long by a
+// "~<run index>" suffix (labels hold no '~' of their own).
+std::vector<std::string> uniqueLabels(const std::vector<std::vector<ScenarioOverride>>& combos) {
+  std::vector<std::string> labels;
+  std::set<std::string> seen;
+  for (std::size_t k = 0; k < combos.size(); ++k) {
+    std::string label = labelOf(combos[k]);
+    if (label.size() > kMaxLabelBytes || label == "." || label == ".." || seen.count(label) > 0) {
+      const std::string suffix = "~" + std::to_string(k);
+      label = label.substr(0, std::min(label.size(), kMaxLabelBytes - suffix.size())) + suffix;
+    }
+    seen.insert(label);
+    labels.push_back(std::move(label));
+  }
+  return labels;
 }
 
 }  // namespace
@@ -69,7 +89,12 @@ std::string labelOf(const std::vector<ScenarioOverride>& overrides) {
 std::vector<SweepRow> runSweep(const std::string& scenarioFile, const std::vector<SweepAxis>& axes,
                                const std::string& outputDirectory, const SweepOptions& options,
                                const std::function<void(const SweepRow&)>& progress) {
+  if (outputDirectory.empty()) throw InputError("", "--out", "a directory path");
+  std::error_code ec;
+  if (std::filesystem::exists(outputDirectory, ec) && !std::filesystem::is_directory(outputDirectory, ec))
+    throw InputError("", "--out", "a directory ('" + outputDirectory + "' is a file)");
   const auto combos = combinations(axes);
+  const std::vector<std::string> labels = uniqueLabels(combos);
   std::vector<SweepRow> rows(combos.size());
   std::atomic<std::size_t> next{0};
   std::mutex progressMutex;
@@ -77,7 +102,7 @@ std::vector<SweepRow> runSweep(const std::string& scenarioFile, const std::vecto
     for (std::size_t k = next++; k < combos.size(); k = next++) {
       SweepRow& row = rows[k];
       row.overrides = combos[k];
-      row.label = labelOf(combos[k]);
+      row.label = labels[k];
       try {
         const Scenario scenario = loadScenario(scenarioFile, combos[k]);
         OptimizeOptions o;
@@ -93,6 +118,9 @@ std::vector<SweepRow> runSweep(const std::string& scenarioFile, const std::vecto
       } catch (const InputError& e) {
         row.status = "bad input";
         row.error = e.what();
+      } catch (const std::exception& e) {  // the work failed (e.g. memory): this run only, never the sweep
+        row.status = "failed";
+        row.failure = e.what();
       }
       if (progress) {
         const std::lock_guard<std::mutex> lock(progressMutex);
@@ -136,6 +164,7 @@ std::string sweepJson(const std::vector<SweepRow>& rows) {
     o["label"] = r.label;
     o["status"] = r.status;
     if (!r.error.empty()) o["error"] = r.error;
+    if (!r.failure.empty()) o["failure"] = r.failure;
     o["converged"] = r.converged;
     o["iterations"] = r.iterations;
     o["final_cost"] = r.finalCost;

@@ -95,6 +95,9 @@ TEST(Scenario, OverridesApplyBeforeValidation) {
   EXPECT_FALSE(s.stepper.contact.driftCompensation);
   EXPECT_DOUBLE_EQ(testing::termWeights(s.costs.running, "reference 0")[6 + s.model->jointIndex("LF_KFE")], 9.0);
   expectInputError(f, "costs.references.3.weight", "an index below 1", {{"costs.references.3.weight", "1"}});
+  // An index past any integer type is the same bad input, not an overflow.
+  expectInputError(f, "costs.references.18446744073709551616.weight", "an index below 1",
+                   {{"costs.references.18446744073709551616.weight", "1"}});
   expectInputError(f, "mu", "a finite number", {{"mu", "slippery"}});
   expectInputError(f, "mu", "a number in", {{"mu", "-1"}});
 }
@@ -178,6 +181,58 @@ TEST(Sweep, AxesKeepBracketedValuesTogether) {
   EXPECT_EQ(parseSweepAxis("mu=0.3,0.5,0.7,1.0").values.size(), 4u);
   EXPECT_THROW(parseSweepAxis("mu"), InputError);
   EXPECT_THROW(parseSweepAxis("mu=0.3,,0.5"), InputError);
+}
+
+// Runs whose labels would collide ('/' and '_' both become '_') or are too long for a file name
+// get directories of their own ("~k"), and every run writes its outputs there.
+TEST(Sweep, CollidingAndLongLabelsGetDirectoriesOfTheirOwn) {
+  const std::string f = writeScenario("sweep_labels", "horizon: 0.03\ncosts:\n  input: 1e-3\nsolver: {max_iterations: 1}\n");
+  const std::string longName(300, 'x');
+  const fs::path dir = fs::temp_directory_path() / "glissade_scenario_test" / "sweep_labels_out";
+  fs::remove_all(dir);
+  const std::vector<SweepRow> rows = runSweep(f, {parseSweepAxis("name=a/b,a_b," + longName + ",a~b")}, dir.string(), SweepOptions{2, 1});
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[0].label, "name=a_b");
+  EXPECT_EQ(rows[1].label, "name=a_b~1");
+  EXPECT_EQ(rows[2].label, "name=" + std::string(kMaxLabelBytes - 5 - 2, 'x') + "~2");
+  EXPECT_EQ(rows[3].label, "name=a_b~3");  // '~' is not kept, so suffixes never collide with labels
+  for (const SweepRow& r : rows) {
+    EXPECT_TRUE(r.error.empty() && r.failure.empty()) << r.label << ": " << r.error << r.failure;
+    EXPECT_LE(r.label.size(), kMaxLabelBytes);
+    EXPECT_TRUE(fs::exists(dir / r.label / "plan.json")) << r.label;
+    EXPECT_EQ(r.overrides.at(0).second.size() == longName.size(), &r == &rows[2]);
+  }
+}
+
+TEST(Sweep, OutputMustBeADirectory) {
+  const std::string f = writeScenario("sweep_out", "horizon: 0.03\ncosts: {input: 1e-3}\n");
+  const fs::path file = fs::temp_directory_path() / "glissade_scenario_test" / "sweep_out_is_a_file";
+  std::ofstream(file) << "x";
+  for (const std::string& out : {file.string(), std::string()}) {
+    try {
+      runSweep(f, {parseSweepAxis("mu=0.5")}, out, SweepOptions{});
+      FAIL() << "no error for --out '" << out << "'";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.key(), "--out") << e.what();
+    }
+  }
+}
+
+// A run whose outputs cannot be written is reported in its row, naming its directory; the sweep
+// goes on with the others.
+TEST(Sweep, ARunThatCannotWriteFailsAloneAndTheSweepGoesOn) {
+  const std::string f = writeScenario("sweep_blocked", "horizon: 0.03\ncosts: {input: 1e-3}\nsolver: {max_iterations: 1}\n");
+  const fs::path dir = fs::temp_directory_path() / "glissade_scenario_test" / "sweep_blocked_out";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "mu=0.5") << "a file where the run's directory goes";
+  const std::vector<SweepRow> rows = runSweep(f, {parseSweepAxis("mu=0.5,0.6")}, dir.string(), SweepOptions{2, 1});
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_FALSE(rows[0].error.empty() && rows[0].failure.empty()) << "the blocked run reported success";
+  EXPECT_NE((rows[0].error + rows[0].failure).find("mu=0.5"), std::string::npos) << rows[0].error << rows[0].failure;
+  EXPECT_TRUE(rows[1].error.empty() && rows[1].failure.empty()) << rows[1].error << rows[1].failure;
+  EXPECT_TRUE(fs::exists(dir / "mu=0.6" / "plan.json"));
+  EXPECT_NE(sweepJson(rows).find("mu=0.5"), std::string::npos);
 }
 
 // A short optimization through the whole pipeline: the plan file reads back as written (with the

@@ -4,7 +4,10 @@
 //
 // Each axis is a dotted scenario key with a list of YAML values; several axes form their
 // Cartesian product. Run k writes DIR/<label>/plan.json and summary.json, where <label> joins
-// "key=value" of its overrides; the table goes to DIR/sweep.csv and DIR/sweep.json.
+// "key=value" of its overrides ('/', ' ', brackets, braces, ':', '~', '\' and control characters
+// become '_'); a label that another run already has, or longer than kMaxLabelBytes, ends in
+// "~k" instead (cut to fit). The table goes to DIR/sweep.csv and DIR/sweep.json. A run that
+// fails is recorded in its row (error: bad input; failure: anything else), never ends the sweep.
 #include <string>
 #include <vector>
 
@@ -12,6 +15,9 @@
 #include "glissade/io/scenario.hpp"
 
 namespace glissade {
+
+/// Longest run directory name [bytes] (file systems allow 255).
+inline constexpr std::size_t kMaxLabelBytes = 120;
 
 struct SweepAxis {
   std::string key;
@@ -30,7 +36,8 @@ struct SweepRow {
   double finalCost = 0.0;
   double wallTime = 0.0;
   PlanMetrics metrics;
-  std::string error;  ///< non-empty when the run could not start (bad input for this combination)
+  std::string error;    ///< non-empty when the run could not start (bad input for this combination)
+  std::string failure;  ///< non-empty when the run failed otherwise (its message)
 };
 
 struct SweepOptions {
@@ -39,7 +46,7 @@ struct SweepOptions {
 };
 
 /// Runs every combination; rows in combination order. InputErrors of a combination are recorded
-/// in its row, not thrown. `progress` (optional) is called after each finished run.
+/// in its row, not thrown; an empty outputDirectory or one that is a file throws InputError (--out). `progress` (optional) is called after each finished run.
 std::vector<SweepRow> runSweep(const std::string& scenarioFile, const std::vector<SweepAxis>& axes,
                                const std::string& outputDirectory, const SweepOptions& options,
                                const std::function<void(const SweepRow&)>& progress = {});
