@@ -24,6 +24,8 @@
 #include "commands.hpp"
 #include "glissade/io/atomic_file.hpp"
 #include "glissade/io/input_error.hpp"
+#include "glissade/io/scenario.hpp"
+#include "glissade/io/yaml_reader.hpp"
 #include "glissade/model/robot_loader.hpp"
 #include "glissade/problem/initial_guess.hpp"
 #include "glissade/problem/stage_problem.hpp"
@@ -188,7 +190,7 @@ Command addBench(CLI::App& app) {
   sub->add_option("--horizons", args->horizons, "horizons [s], comma separated")->delimiter(',')->type_name("H,...")->capture_default_str();
   sub->add_option("--threads", args->threads, "thread counts, comma separated")->delimiter(',')->type_name("T,...")->capture_default_str();
   sub->add_option("--iterations", args->iterations, "timed iterations per run (after the warm-up)")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(1, kMaxIterations))
       ->type_name("K")
       ->capture_default_str();
   sub->add_option("--json", args->json, "also write the results as JSON to FILE")->type_name("FILE");
@@ -200,10 +202,13 @@ Command addBench(CLI::App& app) {
             return 2;
 #endif
             for (double h : args->horizons)
-              if (!(h >= kDt) || !std::isfinite(h))
-                throw InputError("", "--horizons", "horizons of at least one time step (" + std::to_string(kDt) + " s)");
+              if (!(h >= kDt && h <= kMaxKnots * kDt))
+                throw InputError("", "--horizons", "horizons from one to " + std::to_string(kMaxKnots) + " time steps (" +
+                                                       formatNumber(kDt) + " to " + formatNumber(kMaxKnots * kDt) + " s)");
             for (int t : args->threads)
-              if (t < 1) throw InputError("", "--threads", "thread counts >= 1");
+              if (t < 1 || t > kMaxThreads) throw InputError("", "--threads", "thread counts in [1, " + std::to_string(kMaxThreads) + "]");
+            if (args->horizons.size() * args->threads.size() > 64)
+              throw InputError("", "--horizons", "at most 64 runs (horizons x thread counts)");
             const Model model = loadRobot(args->robot);
             std::vector<BenchRun> runs;
             for (double h : args->horizons)

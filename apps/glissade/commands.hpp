@@ -6,6 +6,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "glissade/io/atomic_file.hpp"
+
 namespace glissade::cli {
 
 using Runner = std::function<int()>;
@@ -14,5 +16,10 @@ struct Command {
   CLI::App* subcommand;
   Runner run;
 };
+
+/// The check of every --out DIR (io/atomic_file.hpp): not empty, absent or a directory.
+inline CLI::Validator outputDirectory() {
+  return CLI::Validator([](std::string& path) { return outputDirectoryProblem(path); }, "DIR");
+}
 
 }  // namespace glissade::cli

@@ -65,7 +65,7 @@ Command addMpc(CLI::App& app) {
   sub->add_option("scenario", args->scenario, "scenario YAML file (its mpc section: update period, plant rate, duration, disturbances)")
       ->required()
       ->type_name("SCENARIO.yaml");
-  sub->add_option("--out", args->out, "output directory")->required()->type_name("DIR");
+  sub->add_option("--out", args->out, "output directory")->required()->check(outputDirectory())->type_name("DIR");
   sub->add_option("--engine", args->engine, "plant: mujoco (independent physics) or internal (our stepper at the plant rate)")
       ->check(CLI::IsMember({"mujoco", "internal"}))
       ->capture_default_str();
@@ -73,7 +73,7 @@ Command addMpc(CLI::App& app) {
       ->check(CLI::PositiveNumber)
       ->type_name("S");
   sub->add_option("--threads", args->threads, "solver threads (default: the scenario's solver.threads; 0: all cores)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(CLI::Range(0, kMaxThreads))
       ->type_name("N");
   sub->add_option("--set", args->set, "override a scenario entry, key=value (repeatable)");
   sub->add_option("--every", args->every, "a progress line every K updates")->check(CLI::PositiveNumber)->type_name("K")->capture_default_str();
@@ -81,6 +81,9 @@ Command addMpc(CLI::App& app) {
   sub->add_flag("--no-report", args->noReport, "do not write DIR/report.html");
   return {sub, [args] {
             const Scenario scenario = loadScenario(args->scenario, parseOverrides(args->set));
+            if (args->duration > 0.0)
+              if (const std::string problem = simulatedWorkProblem(args->duration, scenario.mpc.plantRate); !problem.empty())
+                throw InputError("", "--duration", problem);
             MpcRunOptions options;
             options.engine = args->engine == "internal" ? TrackingEngine::Internal : TrackingEngine::Mujoco;
             options.duration = args->duration;

@@ -20,9 +20,9 @@ Command addOptimize(CLI::App& app) {
   auto args = std::make_shared<Args>();
   CLI::App* sub = app.add_subcommand("optimize", "Optimize a scenario from standing; writes DIR/plan.json, DIR/summary.json and DIR/report.html");
   sub->add_option("scenario", args->scenario, "scenario YAML file")->required();
-  sub->add_option("--out", args->out, "output directory")->required();
-  sub->add_option("--max-iterations", args->maxIterations, "override solver.max_iterations")->check(CLI::PositiveNumber);
-  sub->add_option("--threads", args->threads, "threads for the linearization (default: all cores)")->check(CLI::NonNegativeNumber);
+  sub->add_option("--out", args->out, "output directory")->required()->check(outputDirectory())->type_name("DIR");
+  sub->add_option("--max-iterations", args->maxIterations, "override solver.max_iterations")->check(CLI::Range(1, kMaxIterations));
+  sub->add_option("--threads", args->threads, "threads for the linearization (default: all cores)")->check(CLI::Range(0, kMaxThreads));
   sub->add_option("--set", args->set, "override a scenario entry, key=value (repeatable)");
   sub->add_flag("--quiet", args->quiet, "no progress lines");
   sub->add_flag("--no-report", args->noReport, "do not write DIR/report.html");

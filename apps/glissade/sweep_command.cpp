@@ -62,7 +62,7 @@ Command addSweep(CLI::App& app) {
                                               "or (--dataset) runs on Dask into a Zarr dataset");
   sub->add_option("scenario", args->scenario, "scenario YAML file")->required();
   sub->add_option("--set", args->set, "key=v1,v2,... (repeat for a Cartesian product)")->required();
-  CLI::Option* out = sub->add_option("--out", args->out, "output directory");
+  CLI::Option* out = sub->add_option("--out", args->out, "output directory")->check(outputDirectory())->type_name("DIR");
   CLI::Option* dataset = sub->add_option("--dataset", args->dataset, "Zarr dataset of every run's plan, metrics and solver history "
                                                                      "(runs on Dask through the Python package; docs/batch.md)")
                              ->excludes(out);

@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "glissade/io/input_error.hpp"
 #include "glissade/io/plan_io.hpp"
+#include "glissade/io/scenario.hpp"
 #include "glissade/io/yaml_reader.hpp"
 #include "glissade/model/robot_loader.hpp"
 #include "glissade/sim/mujoco_model.hpp"
@@ -78,12 +79,12 @@ Command addTrack(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "track", "Execute a plan with the tracking controller; writes DIR/tracking.json and DIR/trajectory.json");
   sub->add_option("plan", args->plan, "plan.json written by glissade optimize")->required()->type_name("PLAN.json");
-  sub->add_option("--out", args->out, "output directory")->required()->type_name("DIR");
+  sub->add_option("--out", args->out, "output directory")->required()->check(outputDirectory())->type_name("DIR");
   sub->add_option("--engine", args->engine, "mujoco (independent physics) or internal (our stepper at the plan's dt)")
       ->check(CLI::IsMember({"mujoco", "internal"}))
       ->capture_default_str();
   CLI::Option* rate = sub->add_option("--rate", args->rate, "control rate [Hz] of the mujoco engine, a multiple of 1/dt")
-                          ->check(CLI::PositiveNumber)
+                          ->check(CLI::Range(1.0, kMaxPlantRate))
                           ->capture_default_str();
   sub->add_option("--gains", args->gains,
                   "joint PD gains (YAML: kp, kd); default kp " + formatNumber(kDefaultTrackingKp) + " N m/rad, kd " +
@@ -118,6 +119,10 @@ Command addTrack(CLI::App& app) {
                                                    formatNumber(1.0 / loaded.plan.dt) + " Hz (got " +
                                                    formatNumber(args->rate) + ")");
             }
+            const double simulated = loaded.plan.dt * loaded.plan.knots() * options.loops;
+            const double controlRate = options.engine == TrackingEngine::Internal ? 1.0 / loaded.plan.dt : args->rate;
+            if (const std::string problem = simulatedWorkProblem(simulated, controlRate); !problem.empty())
+              throw InputError("", options.loops > 1 ? "--loops" : "--rate", problem);
             if (!args->gains.empty()) options.gains = loadTrackingGains(args->gains, model);
             TrackingReport report;
             try {

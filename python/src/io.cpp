@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "glissade/io/atomic_file.hpp"
+#include "glissade/io/input_error.hpp"
 #include "glissade/io/optimization.hpp"
 #include "glissade/io/plan_io.hpp"
 #include "glissade/io/scenario.hpp"
@@ -183,6 +184,8 @@ void bindIo(py::module_& m) {
       .def_readonly("metrics", &OptimizationOutcome::metrics);
 
   m.def("optimize_scenario", [](const Scenario& s, int maxIterations, int threads, py::object callback) {
+    if (maxIterations > kMaxIterations) throw InputError("", "max_iterations", "at most " + std::to_string(kMaxIterations));
+    if (threads > kMaxThreads) throw InputError("", "threads", "at most " + std::to_string(kMaxThreads));
     OptimizeOptions options;
     options.maxIterations = maxIterations;
     options.threads = threads;

@@ -2,6 +2,8 @@
 // Both release the GIL.
 #include "bindings.hpp"
 
+#include "glissade/io/input_error.hpp"
+#include "glissade/io/scenario.hpp"
 #include "glissade/mpc/mpc_simulation.hpp"
 #include "glissade/sim/tracking.hpp"
 
@@ -43,6 +45,9 @@ void bindSim(py::module_& m) {
 
   m.def("track_plan", [](const Model& model, const Plan& plan, const TrackingOptions& options) {
     checkPlanFits(model, plan, "plan");
+    const double rate = options.engine == TrackingEngine::Internal ? 1.0 / plan.dt : options.rate;
+    if (const std::string problem = simulatedWorkProblem(plan.dt * plan.knots() * options.loops, rate); !problem.empty())
+      throw InputError("", "options.loops", problem);
     py::gil_scoped_release release;
     return trackPlan(model, plan, options);
   }, py::arg("model"), py::arg("plan"), py::arg("options") = TrackingOptions{},
@@ -69,6 +74,10 @@ void bindSim(py::module_& m) {
       .def_readonly("executed", &MpcReport::executed, "the executed motion as a Plan (dt: the update period)");
 
   m.def("run_mpc", [](const Scenario& scenario, const MpcRunOptions& options) {
+    if (options.duration > 0.0)
+      if (const std::string problem = simulatedWorkProblem(options.duration, scenario.mpc.plantRate); !problem.empty())
+        throw InputError("", "options.duration", problem);
+    if (options.threads > kMaxThreads) throw InputError("", "options.threads", "at most " + std::to_string(kMaxThreads));
     py::gil_scoped_release release;
     return runMpc(scenario, options);
   }, py::arg("scenario"), py::arg("options") = MpcRunOptions{}, "glissade mpc without files. Releases the GIL.");

@@ -9,7 +9,7 @@
 #include "glissade/dynamics/kinematics.hpp"
 #include "glissade/io/atomic_file.hpp"
 #include "glissade/io/input_error.hpp"
-#include "glissade/io/yaml_reader.hpp"
+#include "glissade/io/json_reader.hpp"
 #include "glissade/model/data.hpp"
 
 namespace glissade {
@@ -163,14 +163,7 @@ std::shared_ptr<const Ground> groundFromJson(const std::string& file, const json
 }  // namespace
 
 LoadedPlan readPlanJson(const std::string& path) {
-  const std::optional<std::string> text = readTextFile(path);
-  if (!text) throw InputError(path, "", "a readable plan file (cannot read it)");
-  json j;
-  try {
-    j = json::parse(*text);
-  } catch (const json::parse_error& e) {
-    throw InputError(path, "", std::string("valid JSON (") + e.what() + ")");
-  }
+  const json j = readJsonFile(path, "plan file");
   const std::string format = j.is_object() ? j.value("format", "") : "";
   if (format != "glissade-plan-2" && format != "glissade-plan-1")
     throw InputError(path, "format", "a glissade plan (format glissade-plan-2, or glissade-plan-1 of earlier versions)");

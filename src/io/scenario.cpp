@@ -36,7 +36,7 @@ class ScenarioParser {
     s.horizon = y_.positive(y_.required(root_, "", "horizon"), "horizon");
     s.knots = static_cast<int>(std::lround(s.horizon / s.stepper.dt));
     if (s.knots < 1) y_.fail("horizon", "at least one time step dt");
-    if (s.knots > 100000) y_.fail("horizon", "at most 100000 time steps");
+    if (s.knots > kMaxKnots) y_.fail("horizon", "at most " + std::to_string(kMaxKnots) + " time steps");
     s.stepper.contact.mu = root_["mu"] ? y_.inRange(root_["mu"], "mu", 1e-3, 10.0) : 0.7;
     if (root_["contact"]) parseContact(root_["contact"], s.stepper.contact);
     if (root_["input_saturation"]) s.stepper.saturateInputs = y_.boolean(root_["input_saturation"], "input_saturation");
@@ -123,8 +123,8 @@ class ScenarioParser {
     const std::string k = "solver";
     y_.checkKeys(n, k, {"max_iterations", "threads", "cost_tolerance", "expected_decrease_tolerance",
                         "regularization_initial", "regularization_min", "regularization_max", "line_search_trials"});
-    if (n["max_iterations"]) o.maxIterations = y_.integer(n["max_iterations"], "solver.max_iterations", 1, 100000);
-    if (n["threads"]) o.threads = y_.integer(n["threads"], "solver.threads", 0, 1024);
+    if (n["max_iterations"]) o.maxIterations = y_.integer(n["max_iterations"], "solver.max_iterations", 1, kMaxIterations);
+    if (n["threads"]) o.threads = y_.integer(n["threads"], "solver.threads", 0, kMaxThreads);
     if (n["cost_tolerance"]) o.costTolerance = y_.inRange(n["cost_tolerance"], "solver.cost_tolerance", 0.0, 1.0);
     if (n["expected_decrease_tolerance"])
       o.expectedDecreaseTolerance = y_.inRange(n["expected_decrease_tolerance"], "solver.expected_decrease_tolerance", 0.0, 1.0);
@@ -140,14 +140,18 @@ class ScenarioParser {
     y_.checkKeys(n, k, {"update_period", "plant_rate", "duration", "disturbances"});
     MpcSettings m;
     m.present = true;
-    if (n["plant_rate"]) m.plantRate = y_.inRange(n["plant_rate"], "mpc.plant_rate", 1.0, 100000.0);
+    if (n["plant_rate"]) m.plantRate = y_.inRange(n["plant_rate"], "mpc.plant_rate", 1.0, kMaxPlantRate);
     if (n["update_period"]) m.updatePeriod = y_.positive(n["update_period"], "mpc.update_period");
+    if (m.updatePeriod > kMaxUpdatePeriod)
+      y_.fail("mpc.update_period", "at most " + formatNumber(kMaxUpdatePeriod) + " s (got " + formatNumber(m.updatePeriod) + ")");
     const auto multiple = [](double ratio) { return std::abs(ratio - std::round(ratio)) <= 1e-9 * ratio && std::round(ratio) >= 1; };
     if (!multiple(m.updatePeriod * m.plantRate))
       y_.fail("mpc.update_period", "a multiple of the plant period 1/plant_rate (" + formatNumber(1.0 / m.plantRate) + " s)");
     if (!multiple(m.updatePeriod / dt))  // the warm start is shifted by whole knots
       y_.fail("mpc.update_period", "a multiple of dt (" + formatNumber(dt) + " s)");
     if (n["duration"]) m.duration = y_.positive(n["duration"], "mpc.duration");
+    if (const std::string problem = simulatedWorkProblem(m.duration, m.plantRate); !problem.empty())
+      y_.fail(n["duration"] ? "mpc.duration" : "mpc.plant_rate", problem);
     if (const YAML::Node d = n["disturbances"]) {
       if (!d.IsSequence()) y_.fail("mpc.disturbances", "a list of disturbances" + YamlReader::found(d));
       for (std::size_t i = 0; i < d.size(); ++i) {
@@ -169,6 +173,19 @@ class ScenarioParser {
   const Model* model_ = nullptr;
   Eigen::VectorXd x0_;
 };
+
+}  // namespace
+
+std::string simulatedWorkProblem(double duration, double rate) {
+  if (!(duration <= kMaxSimulatedTime))
+    return "at most " + formatNumber(kMaxSimulatedTime) + " s of simulated time (got " + formatNumber(duration) + " s)";
+  if (!(duration * rate <= kMaxPlantTicks))
+    return "at most " + formatNumber(kMaxPlantTicks) + " control ticks (duration x rate; got " + formatNumber(duration) +
+           " s at " + formatNumber(rate) + " Hz)";
+  return "";
+}
+
+namespace {
 
 void applyOverride(const YamlReader& y, YAML::Node root, const ScenarioOverride& o) {
   std::vector<std::string> parts;

@@ -89,10 +89,7 @@ std::vector<std::string> uniqueLabels(const std::vector<std::vector<ScenarioOver
 std::vector<SweepRow> runSweep(const std::string& scenarioFile, const std::vector<SweepAxis>& axes,
                                const std::string& outputDirectory, const SweepOptions& options,
                                const std::function<void(const SweepRow&)>& progress) {
-  if (outputDirectory.empty()) throw InputError("", "--out", "a directory path");
-  std::error_code ec;
-  if (std::filesystem::exists(outputDirectory, ec) && !std::filesystem::is_directory(outputDirectory, ec))
-    throw InputError("", "--out", "a directory ('" + outputDirectory + "' is a file)");
+  if (const std::string problem = outputDirectoryProblem(outputDirectory); !problem.empty()) throw InputError("", "--out", problem);
   const auto combos = combinations(axes);
   const std::vector<std::string> labels = uniqueLabels(combos);
   std::vector<SweepRow> rows(combos.size());

@@ -11,6 +11,7 @@
 
 #include "glissade/io/atomic_file.hpp"
 #include "glissade/io/input_error.hpp"
+#include "glissade/io/json_reader.hpp"
 #include "glissade/io/yaml_reader.hpp"
 #include "page_template.hpp"
 
@@ -41,13 +42,7 @@ std::optional<json> readJson(const fs::path& path, bool required) {
     if (!required) return std::nullopt;
     throw InputError(file, "", "a file (it is missing: glissade optimize writes it)");
   }
-  const std::optional<std::string> text = readTextFile(file);
-  if (!text) throw InputError(file, "", "a readable file");
-  try {
-    return json::parse(*text);
-  } catch (const json::parse_error& e) {
-    throw InputError(file, "", std::string("valid JSON (") + e.what() + ")");
-  }
+  return readJsonFile(file, "file");
 }
 
 /// Checked access to one file's JSON: every failure is an InputError naming the file and the key.

@@ -73,6 +73,16 @@ TEST_F(BenchCli, RejectsBadArguments) {
   EXPECT_EQ(runGlissade({"bench", "--horizons", "0"}).exitCode, 2);
   EXPECT_EQ(runGlissade({"bench", "--threads", "0"}).exitCode, 2);
   EXPECT_EQ(runGlissade({"bench", "--iterations", "0"}).exitCode, 2);
+  // Work past the documented limits (io/scenario.hpp).
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"bench", "--horizons", "1e9"},
+                                               std::vector<std::string>{"bench", "--threads", "10000"},
+                                               std::vector<std::string>{"bench", "--iterations", "1000000000"}}) {
+    const CommandRun run = runGlissade(args);
+    EXPECT_EQ(run.exitCode, 2) << args[1] << " " << args[2] << "\n" << run.output;
+#ifdef NDEBUG  // a build with assertions refuses before it reads its flags' values
+    EXPECT_NE(run.output.find(args[1]), std::string::npos) << run.output;
+#endif
+  }
 }
 
 }  // namespace

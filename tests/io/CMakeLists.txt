@@ -8,3 +8,5 @@ glissade_add_test(NAME test_gaits SOURCES test_gaits.cpp
   LIBS glissade_scenario_checks LABELS acceptance TIMEOUT 1200)
 glissade_add_test(NAME test_slipping SOURCES test_slipping.cpp
   LIBS glissade_scenario_checks LABELS acceptance TIMEOUT 1800)
+glissade_add_test(NAME test_json_reader SOURCES test_json_reader.cpp LIBS glissade_io)
+glissade_add_test(NAME test_atomic_file SOURCES test_atomic_file.cpp LIBS glissade_io_base)

@@ -55,6 +55,23 @@ TEST_F(MpcCli, BadInputExitsTwoNamingFileAndKey) {
   run = runGlissade({"mpc", (dir_ / "missing.yaml").string(), "--out", (dir_ / "e").string()});
   EXPECT_EQ(run.exitCode, 2) << run.output;
   EXPECT_NE(run.output.find("missing.yaml"), std::string::npos) << run.output;
+
+  // Work past the documented limits (io/scenario.hpp) is bad input, never an overflow or a hang.
+  const std::vector<std::pair<std::vector<std::string>, std::string>> limits = {
+      {{"--set", "mpc.update_period=1e10"}, "mpc.update_period"},
+      {{"--set", "mpc.duration=1e7"}, "mpc.duration"},
+      {{"--set", "mpc.plant_rate=100000", "--set", "mpc.duration=1000"}, "control ticks"},
+      {{"--duration", "1e7"}, "--duration"},
+      {{"--threads", "10000"}, "--threads"},
+  };
+  for (const auto& [extra, message] : limits) {
+    std::vector<std::string> args = {"mpc", kScenario, "--out", (dir_ / "f").string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    run = runGlissade(args);
+    EXPECT_EQ(run.exitCode, 2) << extra.front() << " " << extra.back() << "\n" << run.output;
+    EXPECT_NE(run.output.find(message), std::string::npos) << run.output;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "f"));
   EXPECT_FALSE(fs::exists(dir_ / "a" / "mpc.json"));
 }
 

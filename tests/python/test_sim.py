@@ -50,6 +50,20 @@ def test_track_plan_refuses_a_plan_of_another_robot(gait, root):
         glissade.track_plan(hopper, plan)
 
 
+def test_work_past_the_limits_is_refused(gait):
+    scenario, plan = gait
+    options = glissade.TrackingOptions()
+    options.rate, options.loops = 100000.0, 1000
+    with pytest.raises(glissade.InputError, match="control ticks"):
+        glissade.track_plan(scenario.model, plan, options)
+    mpc = glissade.MpcRunOptions()
+    mpc.duration = 1e7
+    with pytest.raises(glissade.InputError, match="options.duration"):
+        glissade.run_mpc(glissade.load_scenario(scenario_file("push_recovery")), mpc)
+    with pytest.raises(ValueError, match="threads"):
+        glissade.optimize_scenario(scenario, threads=10000)
+
+
 @pytest.mark.parametrize("engine", [glissade.TrackingEngine.INTERNAL, glissade.TrackingEngine.MUJOCO])
 def test_mpc_holds_the_robot_up_as_the_push_starts(engine):
     scenario = glissade.load_scenario(scenario_file("push_recovery"))

@@ -161,6 +161,8 @@ TEST_F(TrackCli, BadInputExitsTwo) {
       {{"track", plan_, "--engine", "bullet", "--out", out("bad")}, "--engine"},
       {{"track", plan_, "--rate", "150", "--out", out("bad")}, "--rate"},
       {{"track", plan_, "--rate", "0", "--out", out("bad")}, "--rate"},
+      {{"track", plan_, "--rate", "1e8", "--out", out("bad")}, "--rate"},           // past the plant-rate limit
+      {{"track", plan_, "--rate", "100000", "--loops", "1000", "--out", out("bad")}, "control ticks"},  // too much work
       {{"track", plan_, "--engine", "internal", "--rate", "400", "--out", out("bad")}, "--rate"},
       {{"track", plan_, "--gains", out("none.yaml"), "--out", out("bad")}, "none.yaml"},
       {{"track", plan_, "--gains", negative, "--out", out("bad")}, "kp"},
@@ -169,6 +171,8 @@ TEST_F(TrackCli, BadInputExitsTwo) {
       {{"track", plan_, "--loops", "0", "--out", out("bad")}, "--loops"},
       {{"track", plan_, "--metric", "speed", "--out", out("bad")}, "--metric"},
       {{"track", plan_}, "--out"},
+      {{"track", plan_, "--out", ""}, "the path is empty"},
+      {{"track", plan_, "--out", plan_}, "exists and is not a directory"},
   };
   for (const auto& [args, message] : cases) {
     const CommandRun run = runGlissade(args);

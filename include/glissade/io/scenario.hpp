@@ -4,7 +4,7 @@
 //
 //   name: emerging_gait                  # optional; default: the file name without extension
 //   robot: ../models/anymal/anymal.yaml  # robot YAML, relative to this file
-//   horizon: 2.0                         # [s] > 0; N = round(horizon / dt) knots
+//   horizon: 2.0                         # [s] > 0; N = round(horizon / dt) knots, 1 to kMaxKnots
 //   dt: 0.01                             # [s] > 0, default 0.01
 //   mu: 0.7                              # friction coefficient > 0, default 0.7
 //   contact:                             # optional: eq. (2) coefficients and drift compensation
@@ -45,9 +45,9 @@
 //   solver: {max_iterations, threads, cost_tolerance, expected_decrease_tolerance,
 //            regularization_initial, regularization_min, regularization_max, line_search_trials}
 //   mpc:                                 # optional: receding-horizon settings (glissade mpc, mpc/mpc.hpp)
-//     update_period: 0.01                # [s] between solver updates, a multiple of dt and of 1/plant_rate
+//     update_period: 0.01                # [s] between solver updates, a multiple of dt and of 1/plant_rate, <= 10 s
 //     plant_rate: 400                    # [Hz] control rate of the simulated robot, in [1, 1e5]
-//     duration: 5.0                      # [s] > 0 simulated
+//     duration: 5.0                      # [s] > 0 simulated, <= 3600 s and <= 1e7 ticks at plant_rate
 //     disturbances:                      # external forces on the base (world frame, at the base
 //       - {force: [0, 80, 0], start: 1.0, duration: 1.0}   # body's COM): [N], [s] >= 0, [s] > 0
 //
@@ -76,6 +76,20 @@ struct BaseDisturbance {
   double start = 0.0;         ///< [s]
   double duration = 0.0;      ///< [s]
 };
+
+/// Limits on the work an input may ask for, checked at every boundary that takes these values
+/// (scenario keys and command-line flags), each failure an InputError naming the key or flag.
+inline constexpr int kMaxKnots = 100000;             ///< time steps of a horizon
+inline constexpr int kMaxThreads = 1024;             ///< solver threads
+inline constexpr int kMaxIterations = 100000;        ///< solver iterations of one run
+inline constexpr double kMaxPlantRate = 1e5;         ///< [Hz] simulated control rate
+inline constexpr double kMaxUpdatePeriod = 10.0;     ///< [s] between MPC updates
+inline constexpr double kMaxSimulatedTime = 3600.0;  ///< [s] of a simulated run (MPC, tracking)
+inline constexpr double kMaxPlantTicks = 1e7;        ///< control ticks of a simulated run
+
+/// Empty if `duration` [s] at `rate` [Hz] is simulated work within the limits above; otherwise
+/// what is expected, for the message of the key or flag that set it.
+std::string simulatedWorkProblem(double duration, double rate);
 
 /// Receding-horizon settings (scenario key `mpc`).
 struct MpcSettings {
