@@ -6,11 +6,10 @@ JOBS     ?= $(shell nproc)
 PYTHON   ?= /usr/bin/python3
 RELEASE  := build/release
 SANITIZE := build/sanitize
-CORE     := build/core
 VENV     := build/venv
 GLISSADE := $(RELEASE)/apps/glissade/glissade
 
-.PHONY: deps build build-sanitize build-core python demo test test-release test-python test-core test-sanitize bench clean
+.PHONY: deps build build-sanitize python demo test test-release test-python test-sanitize bench clean
 
 deps:
 	./scripts/install-deps.sh
@@ -19,14 +18,12 @@ build: deps
 	cmake -S . -B $(RELEASE) -DCMAKE_BUILD_TYPE=Release -DGLISSADE_BUILD_PYTHON=ON -DPython3_EXECUTABLE=$(PYTHON)
 	cmake --build $(RELEASE) -j $(JOBS)
 
+# The core component alone (no MuJoCo, no report, no command: what find_package(... core) gives),
+# under AddressSanitizer and UndefinedBehaviorSanitizer: one build shows both that the core
+# stands alone and that its code is clean; the Release tree tests the rest.
 build-sanitize: deps
-	cmake -S . -B $(SANITIZE) -DCMAKE_BUILD_TYPE=Debug -DGLISSADE_SANITIZE=ON -DGLISSADE_BUILD_BENCH=OFF
+	cmake -S . -B $(SANITIZE) -DCMAKE_BUILD_TYPE=Debug -DGLISSADE_SANITIZE=ON -DGLISSADE_WITH_MUJOCO=OFF -DGLISSADE_WITH_REPORT=OFF
 	cmake --build $(SANITIZE) -j $(JOBS)
-
-# The core component alone: no MuJoCo, no report, no command (what find_package(... core) gives).
-build-core: deps
-	cmake -S . -B $(CORE) -DCMAKE_BUILD_TYPE=Release -DGLISSADE_WITH_MUJOCO=OFF -DGLISSADE_WITH_REPORT=OFF
-	cmake --build $(CORE) -j $(JOBS)
 
 # The Python package as a user installs it: pip in a venv that sees Debian's numpy; the module is
 # built in the release tree (setup.py, GLISSADE_CMAKE_BUILD_DIR).
@@ -45,14 +42,11 @@ test-python: python
 	cd $(VENV) && GLISSADE_SOURCE_DIR=$(CURDIR) GLISSADE_CLI=$(CURDIR)/$(GLISSADE) \
 	  bin/python -m pytest -p no:cacheprovider -q $(CURDIR)/tests/python
 
-test-core: build-core
-	cd $(CORE) && ctest --output-on-failure -j $(JOBS)
-
 test-sanitize: build-sanitize
 	cd $(SANITIZE) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	  ctest --output-on-failure -j $(JOBS) -L unit
+	  ctest --output-on-failure -j $(JOBS) -L 'unit|package'
 
-test: test-release test-python test-core test-sanitize
+test: test-release test-python test-sanitize
 
 # Benchmarks are built with -march=native in their own tree.
 bench: deps

@@ -5,6 +5,6 @@
 add_test(NAME Package.DownstreamProjectBuildsAgainstTheInstalledComponents
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/downstream
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/emerging_gait.yaml
-                 -DWITH_MUJOCO=${GLISSADE_WITH_MUJOCO} -DWITH_REPORT=${GLISSADE_WITH_REPORT}
+                 -DWITH_MUJOCO=${GLISSADE_WITH_MUJOCO} -DWITH_REPORT=${GLISSADE_WITH_REPORT} -DSANITIZE=${GLISSADE_SANITIZE}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream.cmake)
 set_tests_properties(Package.DownstreamProjectBuildsAgainstTheInstalledComponents PROPERTIES LABELS package TIMEOUT 900)

@@ -1,7 +1,8 @@
 # cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DSCENARIO=... -DWITH_MUJOCO=ON|OFF
-#       -DWITH_REPORT=ON|OFF -P downstream.cmake
+#       -DWITH_REPORT=ON|OFF [-DSANITIZE=ON] -P downstream.cmake
 # Installs BUILD_DIR into WORK_DIR/prefix, builds the downstream project against it with the
 # components the build has and runs it; a component the build does not have must be refused.
+# A sanitized build's libraries need the sanitizers in the downstream program too (SANITIZE).
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE result OUTPUT_VARIABLE output ERROR_VARIABLE output)
   if(NOT result EQUAL 0)
@@ -32,8 +33,12 @@ foreach(path ${expected})
   endif()
 endforeach()
 
+set(sanitizers)
+if(SANITIZE)
+  set(sanitizers -DCMAKE_CXX_FLAGS=-fsanitize=address,undefined -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined)
+endif()
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/build -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix
-    -DWITH_MUJOCO=${WITH_MUJOCO} -DWITH_REPORT=${WITH_REPORT})
+    -DWITH_MUJOCO=${WITH_MUJOCO} -DWITH_REPORT=${WITH_REPORT} ${sanitizers})
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
 run(${WORK_DIR}/build/downstream ${SCENARIO} ${WORK_DIR}/result)
 message("${output}")
