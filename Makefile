@@ -9,14 +9,20 @@ SANITIZE := build/sanitize
 VENV     := build/venv
 GLISSADE := $(RELEASE)/apps/glissade/glissade
 
-.PHONY: deps build build-sanitize python demo test test-release test-python test-sanitize bench clean
+.PHONY: deps configure build build-cli build-sanitize python demo test test-release test-python test-sanitize bench clean
 
 deps:
 	./scripts/install-deps.sh
 
-build: deps
+configure: deps
 	cmake -S . -B $(RELEASE) -DCMAKE_BUILD_TYPE=Release -DGLISSADE_BUILD_PYTHON=ON -DPython3_EXECUTABLE=$(PYTHON)
+
+build: configure
 	cmake --build $(RELEASE) -j $(JOBS)
+
+# The demo needs the command only (not the tests, benchmarks or the Python module).
+build-cli: configure
+	cmake --build $(RELEASE) -j $(JOBS) --target glissade_cli
 
 # The core component alone (no MuJoCo, no report, no command: what find_package(... core) gives),
 # under AddressSanitizer and UndefinedBehaviorSanitizer: one build shows both that the core
@@ -31,7 +37,7 @@ python: build
 	$(PYTHON) -m venv --system-site-packages $(VENV)
 	GLISSADE_CMAKE_BUILD_DIR=$(CURDIR)/$(RELEASE) $(VENV)/bin/pip install --no-build-isolation --no-deps --no-index -q .
 
-demo: build
+demo: build-cli
 	$(GLISSADE) optimize scenarios/emerging_gait.yaml --out out/emerging_gait
 
 test-release: build
