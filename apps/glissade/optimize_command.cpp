@@ -40,6 +40,11 @@ Command addOptimize(CLI::App& app) {
               };
             }
             const OptimizationOutcome outcome = optimizeScenario(scenario, options);
+            if (const std::string failure = outcomeFailure(outcome); !failure.empty()) {  // also with --quiet
+              std::fprintf(stderr, "error: %s: %s; nothing written to %s\n", scenario.file.c_str(), failure.c_str(),
+                           args->out.c_str());
+              return 1;
+            }
             writeOptimizationOutputs(args->out, scenario, outcome);
             const std::string report = args->noReport ? std::string() : writeReport(args->out);
             if (!args->quiet) {
@@ -53,7 +58,7 @@ Command addOptimize(CLI::App& app) {
               std::printf("wrote %s/plan.json and %s/summary.json\n", args->out.c_str(), args->out.c_str());
               if (!report.empty()) std::printf("report: %s\n", report.c_str());
             }
-            return failed(outcome.status) ? 1 : 0;
+            return 0;
           }};
 }
 

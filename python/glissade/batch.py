@@ -191,11 +191,7 @@ def execute_run(run: Run, key: str, threads: int = 1) -> dict:
     plan = outcome.plan
     history = _history(outcome.iterations, names)
     groups = {"plan": _plan_arrays(plan), "history": {k: history[k] for k in ("statistics", "cost_parts")}}
-    reason = ""
-    if outcome.status.failed:
-        reason = "solver: " + outcome.status.description
-    elif not _all_finite(groups["plan"]):
-        reason = "the plan holds non-finite numbers"
+    reason = glissade.outcome_failure(outcome)
     attrs = {"key": key, "scenario": run.scenario, "scenario_name": scenario.name, "robot": scenario.robot_file,
              "label": run.label, "overrides": [list(p) for p in run.overrides], "replay": run.replay,
              "max_iterations": run.max_iterations, "solver_status": outcome.status.description,

@@ -199,6 +199,8 @@ void bindIo(py::module_& m) {
   }, py::arg("scenario"), py::arg("max_iterations") = -1, py::arg("threads") = -1, py::arg("callback") = py::none(),
      "Optimizes a scenario from its initial guess (what `glissade optimize` does); callback(statistics: dict, as "
      "IlqrSolver.set_callback) after every iteration. Releases the GIL.");
+  m.def("outcome_failure", &outcomeFailure, py::arg("outcome"),
+        "Why an outcome is no plan to use: the solver failed, or the plan holds non-finite numbers; '' when usable.");
   m.def("summary_json", &summaryToJson, py::arg("scenario"), py::arg("outcome"), "summary.json as text");
   m.def("write_optimization_outputs", &writeOptimizationOutputs, py::arg("directory"), py::arg("scenario"), py::arg("outcome"),
         "DIR/plan.json and DIR/summary.json, atomically");

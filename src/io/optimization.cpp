@@ -116,6 +116,13 @@ std::string summaryToJson(const Scenario& scenario, const OptimizationOutcome& o
   return j.dump(2);
 }
 
+std::string outcomeFailure(const OptimizationOutcome& outcome) {
+  if (failed(outcome.status)) return std::string("solver: ") + toString(outcome.status);
+  if (const int n = firstNonFiniteStep(outcome.plan); n >= 0)
+    return "the plan holds non-finite numbers from step " + std::to_string(n) + " on (it diverged)";
+  return "";
+}
+
 void writeOptimizationOutputs(const std::string& directory, const Scenario& scenario, const OptimizationOutcome& outcome) {
   const std::filesystem::path dir(directory);
   const std::string robot = std::filesystem::absolute(scenario.robotFile).lexically_normal().string();

@@ -105,7 +105,9 @@ std::vector<SweepRow> runSweep(const std::string& scenarioFile, const std::vecto
         OptimizeOptions o;
         o.threads = options.threadsPerJob;
         const OptimizationOutcome outcome = optimizeScenario(scenario, o);
-        writeOptimizationOutputs((std::filesystem::path(outputDirectory) / row.label).string(), scenario, outcome);
+        row.failure = outcomeFailure(outcome);
+        if (row.failure.empty())
+          writeOptimizationOutputs((std::filesystem::path(outputDirectory) / row.label).string(), scenario, outcome);
         row.status = toString(outcome.status);
         row.converged = converged(outcome.status);
         row.iterations = static_cast<int>(outcome.iterations.size());

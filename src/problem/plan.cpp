@@ -48,6 +48,16 @@ ContactMode contactMode(const Vec3& force, const Vec3& velocity, const Vec3& nor
   return ContactMode::Stick;
 }
 
+int firstNonFiniteStep(const Plan& plan) {
+  const auto bad = [](const auto& values, std::size_t n) { return n < values.size() && !values[n].allFinite(); };
+  const std::size_t knots = plan.q.size();
+  for (std::size_t n = 0; n < knots; ++n)
+    if (bad(plan.q, n) || bad(plan.v, n) || bad(plan.u, n) || bad(plan.control, n) || bad(plan.contactPositions, n) ||
+        bad(plan.contactForces, n) || bad(plan.contactVelocities, n) || bad(plan.contactNormals, n) || bad(plan.gaps, n))
+      return static_cast<int>(n);
+  return -1;
+}
+
 Plan rolloutPlan(const Stepper& stepper, const Eigen::VectorXd& x0, const std::vector<Eigen::VectorXd>& controls,
                  const ContactClassification& classification) {
   const Model& model = stepper.model();

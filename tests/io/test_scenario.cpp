@@ -204,6 +204,19 @@ TEST(Sweep, CollidingAndLongLabelsGetDirectoriesOfTheirOwn) {
   }
 }
 
+// A run that diverges writes nothing: its row says why, and the other runs go on.
+TEST(Sweep, ADivergedRunWritesNothingAndSaysWhy) {
+  const std::string f = writeScenario("sweep_diverged", "horizon: 0.03\ncosts: {input: 1e-3}\nsolver: {max_iterations: 1}\n");
+  const fs::path dir = fs::temp_directory_path() / "glissade_scenario_test" / "sweep_diverged_out";
+  fs::remove_all(dir);
+  const std::vector<SweepRow> rows = runSweep(f, {parseSweepAxis("contact.c1=1e308,8")}, dir.string(), SweepOptions{1, 1});
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].failure, "solver: failed (initial rollout)");
+  EXPECT_FALSE(fs::exists(dir / rows[0].label));
+  EXPECT_TRUE(rows[1].failure.empty()) << rows[1].failure;
+  EXPECT_TRUE(fs::exists(dir / rows[1].label / "plan.json"));
+}
+
 TEST(Sweep, OutputMustBeADirectory) {
   const std::string f = writeScenario("sweep_out", "horizon: 0.03\ncosts: {input: 1e-3}\n");
   const fs::path file = fs::temp_directory_path() / "glissade_scenario_test" / "sweep_out_is_a_file";

@@ -82,6 +82,9 @@ def test_execute_run_is_one_entry_in_this_process():
     entry = batch.execute_run(run, "k")
     assert entry["key"] == "k" and entry["attrs"]["status"] == "ok" and entry["attrs"]["label"] == run.label == "horizon=0.2"
     outcome = reference(run)
+    assert glissade.outcome_failure(outcome) == ""
+    diverged = reference(batch.Run.of(GAIT, {"horizon": 0.2, "contact.c1": 1e308}, max_iterations=2))
+    assert glissade.outcome_failure(diverged) == "solver: failed (initial rollout)"
     assert np.array_equal(entry["groups"]["plan"]["q"], outcome.plan.q)
     assert entry["groups"]["plan"]["time"][-1] == pytest.approx(0.2)
     assert entry["groups"]["history"]["cost_parts"].shape == (2, len(outcome.cost_parts))

@@ -50,6 +50,11 @@ OptimizationOutcome optimizeScenario(const Scenario& scenario, const OptimizeOpt
 
 std::string summaryToJson(const Scenario& scenario, const OptimizationOutcome& outcome);
 
+/// Why an outcome is no plan to write or use: the solver failed (its status in words) or the plan
+/// holds a non-finite number (the step); empty when it is usable. Commands write nothing and
+/// exit 1 for such an outcome, so the previous outputs stay whole.
+std::string outcomeFailure(const OptimizationOutcome& outcome);
+
 /// Writes DIR/plan.json and DIR/summary.json (atomically).
 void writeOptimizationOutputs(const std::string& directory, const Scenario& scenario, const OptimizationOutcome& outcome);
 

@@ -37,7 +37,7 @@ struct SweepRow {
   double wallTime = 0.0;
   PlanMetrics metrics;
   std::string error;    ///< non-empty when the run could not start (bad input for this combination)
-  std::string failure;  ///< non-empty when the run failed otherwise (its message)
+  std::string failure;  ///< non-empty when the run failed otherwise (outcomeFailure or the error); nothing written for it
 };
 
 struct SweepOptions {

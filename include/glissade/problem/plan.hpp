@@ -53,6 +53,9 @@ struct Plan {
   int knots() const { return static_cast<int>(u.size()); }
 };
 
+/// The first step (or knot) at which the plan holds a non-finite number, or -1 when it holds none.
+int firstNonFiniteStep(const Plan& plan);
+
 /// Simulates `controls` from x0 with `stepper` and records everything above.
 Plan rolloutPlan(const Stepper& stepper, const Eigen::VectorXd& x0, const std::vector<Eigen::VectorXd>& controls,
                  const ContactClassification& classification = {});
