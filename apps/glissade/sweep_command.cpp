@@ -70,11 +70,10 @@ Command addSweep(CLI::App& app) {
   sub->add_option("--jobs", args->jobs, "concurrent optimizations (default: all cores)")->check(CLI::NonNegativeNumber);
   sub->add_flag("--quiet", args->quiet, "with --dataset: no progress bar");
   return {sub, [args] {
-            for (const std::string& s : args->set) parseSweepAxis(s);  // bad --set: exit 2 before anything runs
+            std::vector<SweepAxis> axes;  // bad --set: exit 2 before anything runs, here or in Python
+            for (const std::string& s : args->set) axes.push_back(parseSweepAxis(s));
             if (!args->dataset.empty()) return runInPython(*args);
             if (args->out.empty()) throw InputError("", "--out", "an output directory (or --dataset PATH)");
-            std::vector<SweepAxis> axes;
-            for (const std::string& s : args->set) axes.push_back(parseSweepAxis(s));
             SweepOptions options;
             options.jobs = args->jobs > 0 ? args->jobs : std::max(1u, std::thread::hardware_concurrency());
             options.threadsPerJob = 1;

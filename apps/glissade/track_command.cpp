@@ -120,8 +120,8 @@ Command addTrack(CLI::App& app) {
                                                    formatNumber(args->rate) + ")");
             }
             const double simulated = loaded.plan.dt * loaded.plan.knots() * options.loops;
-            const double controlRate = options.engine == TrackingEngine::Internal ? 1.0 / loaded.plan.dt : args->rate;
-            if (const std::string problem = simulatedWorkProblem(simulated, controlRate); !problem.empty())
+            if (const std::string problem = simulatedWorkProblem(simulated, trackingControlRate(options, loaded.plan.dt));
+                !problem.empty())
               throw InputError("", options.loops > 1 ? "--loops" : "--rate", problem);
             if (!args->gains.empty()) options.gains = loadTrackingGains(args->gains, model);
             TrackingReport report;

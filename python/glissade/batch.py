@@ -160,21 +160,19 @@ def _plan_arrays(plan: "glissade.Plan") -> Dict[str, numpy.ndarray]:
     """The stored arrays of a plan (the dataset's runs/<key>/plan)."""
     arrays = {name: numpy.ascontiguousarray(getattr(plan, name)) for name in _PLAN_ARRAYS}
     arrays["time"] = plan.dt * numpy.arange(plan.knots + 1)
-    arrays["contact_modes"] = numpy.array([[MODE_CODES[m] for m in step] for step in plan.modes], dtype=numpy.int8)
-    if arrays["contact_modes"].size == 0:
-        arrays["contact_modes"] = numpy.zeros((plan.knots, arrays["gaps"].shape[1] if arrays["gaps"].ndim == 2 else 0), numpy.int8)
+    modes = [MODE_CODES[m] for step in plan.modes for m in step]
+    arrays["contact_modes"] = numpy.array(modes, dtype=numpy.int8).reshape(arrays["gaps"].shape)  # (N, nc), as gaps
     return arrays
 
 
-def _history(iterations: List[dict], names: List[str]) -> Dict[str, numpy.ndarray]:
-    """statistics (iterations, fields): the solver's per-iteration statistics (the fields are the
-    keys of its dicts, in their order), cost_parts (iterations, terms)."""
+def _history(iterations: List[dict], names: List[str]) -> Tuple[Dict[str, numpy.ndarray], List[str]]:
+    """({statistics (iterations, fields), cost_parts (iterations, terms)}, the fields): the solver's
+    per-iteration statistics, the fields being the keys of its dicts in their order."""
     fields = [f for f in (iterations[0] if iterations else {}) if f != "cost_parts"]
     statistics = numpy.array([[float(it[f]) for f in fields] for it in iterations], dtype=float)
-    return {"statistics": statistics.reshape(len(iterations), len(fields)),
-            "cost_parts": numpy.array([[it["cost_parts"][n] for n in names] for it in iterations],
-                                      dtype=float).reshape(len(iterations), len(names)),
-            "fields": fields}
+    cost_parts = numpy.array([[it["cost_parts"][n] for n in names] for it in iterations], dtype=float)
+    return ({"statistics": statistics.reshape(len(iterations), len(fields)),
+             "cost_parts": cost_parts.reshape(len(iterations), len(names))}, fields)
 
 
 def _all_finite(arrays: Mapping[str, numpy.ndarray]) -> bool:
@@ -189,15 +187,15 @@ def execute_run(run: Run, key: str, threads: int = 1) -> dict:
     outcome = glissade.optimize_scenario(scenario, max_iterations=run.max_iterations, threads=threads)
     names = list(outcome.cost_parts.keys())
     plan = outcome.plan
-    history = _history(outcome.iterations, names)
-    groups = {"plan": _plan_arrays(plan), "history": {k: history[k] for k in ("statistics", "cost_parts")}}
+    history, fields = _history(outcome.iterations, names)
+    groups = {"plan": _plan_arrays(plan), "history": history}
     reason = glissade.outcome_failure(outcome)
     attrs = {"key": key, "scenario": run.scenario, "scenario_name": scenario.name, "robot": scenario.robot_file,
              "label": run.label, "overrides": [list(p) for p in run.overrides], "replay": run.replay,
              "max_iterations": run.max_iterations, "solver_status": outcome.status.description,
              "converged": outcome.status.converged, "initial_cost": outcome.initial_cost,
              "final_cost": outcome.final_cost, "iterations": len(outcome.iterations), "wall_time": outcome.wall_time,
-             "cost_parts": outcome.cost_parts, "metrics": _metrics(outcome.metrics), "cost_part_names": names, "history_fields": history["fields"],
+             "cost_parts": outcome.cost_parts, "metrics": _metrics(outcome.metrics), "cost_part_names": names, "history_fields": fields,
              "knots": plan.knots, "dt": plan.dt, "glissade": glissade.__version__, "host": socket.gethostname()}
     if not reason and run.replay:
         if not glissade.with_mujoco:

@@ -7,6 +7,7 @@
 #include <pybind11/stl.h>
 
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -34,10 +35,11 @@ std::vector<std::string> costPartNames(const ShootingProblem& problem);
 /// One iteration's statistics as a dict (the keys of IterationStatistics in snake case, cost_parts by name).
 py::dict iterationDict(const IterationStatistics& statistics, const std::vector<std::string>& partNames);
 
-/// A list of equally sized vectors as one (count x size) array (a copy).
-py::array_t<double> stackRows(const std::vector<Eigen::VectorXd>& rows, Eigen::Index size);
-/// A list of 3 x n matrices as one (count x n x 3) array (a copy).
-py::array_t<double> stackPoints(const std::vector<Matrix3X>& points, Eigen::Index n);
+/// Equally sized vectors as one (count x size) array (a copy); size < 0: the first row's (0 when
+/// there is none).
+py::array_t<double> stackRows(std::span<const Eigen::VectorXd> rows, Eigen::Index size = -1);
+/// 3 x n matrices as one (count x n x 3) array (a copy); n < 0: the first matrix's (0 when there is none).
+py::array_t<double> stackPoints(std::span<const Matrix3X> points, Eigen::Index n = -1);
 /// The rows of a (count x size) array as vectors.
 std::vector<Eigen::VectorXd> rowsOf(const Eigen::Ref<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>& a);
 

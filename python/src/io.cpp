@@ -105,8 +105,8 @@ void bindIo(py::module_& m) {
      "Loads a scenario YAML file; overrides {'dotted.key': 'YAML value'} are applied first (as --set). Raises InputError.");
 
   py::class_<StandingGuess>(m, "StandingGuess", "The standing initial guess (problem/initial_guess.hpp).")
-      .def_property_readonly("us", [](const StandingGuess& g) { return stackRows(g.us, g.us.empty() ? 0 : g.us[0].size()); })
-      .def_property_readonly("xs", [](const StandingGuess& g) { return stackRows(g.xs, g.xs.empty() ? 0 : g.xs[0].size()); })
+      .def_property_readonly("us", [](const StandingGuess& g) { return stackRows(g.us); })
+      .def_property_readonly("xs", [](const StandingGuess& g) { return stackRows(g.xs); })
       .def_readonly("Ks", &StandingGuess::Ks);
   m.def("scenario_guess", &scenarioGuess, py::arg("scenario"), "the scenario's initial guess");
   m.def("scenario_problem", &scenarioProblem, py::arg("scenario"), py::keep_alive<0, 1>(),
@@ -117,25 +117,25 @@ void bindIo(py::module_& m) {
                    "forces [N] and velocities [m/s] in the world frame.")
       .def_readonly("dt", &Plan::dt, "[s]")
       .def_property_readonly("knots", &Plan::knots, "N")
-      .def_property_readonly("q", [](const Plan& p) { return stackRows(p.q, p.q.empty() ? 0 : p.q[0].size()); }, "(N + 1, nq)")
-      .def_property_readonly("v", [](const Plan& p) { return stackRows(p.v, p.v.empty() ? 0 : p.v[0].size()); }, "(N + 1, nv)")
-      .def_property_readonly("u", [](const Plan& p) { return stackRows(p.u, p.u.empty() ? 0 : p.u[0].size()); },
+      .def_property_readonly("q", [](const Plan& p) { return stackRows(p.q); }, "(N + 1, nq)")
+      .def_property_readonly("v", [](const Plan& p) { return stackRows(p.v); }, "(N + 1, nv)")
+      .def_property_readonly("u", [](const Plan& p) { return stackRows(p.u); },
                              "(N, nu) applied torques after saturation [N m]")
-      .def_property_readonly("control", [](const Plan& p) { return stackRows(p.control, p.control.empty() ? 0 : p.control[0].size()); },
+      .def_property_readonly("control", [](const Plan& p) { return stackRows(p.control); },
                              "(N, nu) optimizer controls before saturation")
       .def_property_readonly("contact_positions", [](const Plan& p) {
-        return stackPoints(p.contactPositions, p.contactPositions.empty() ? 0 : p.contactPositions[0].cols());
+        return stackPoints(p.contactPositions);
       }, "(N + 1, nc, 3) sphere centres [m]")
       .def_property_readonly("contact_forces", [](const Plan& p) {
-        return stackPoints(p.contactForces, p.contactForces.empty() ? 0 : p.contactForces[0].cols());
+        return stackPoints(p.contactForces);
       }, "(N, nc, 3) [N]")
       .def_property_readonly("contact_velocities", [](const Plan& p) {
-        return stackPoints(p.contactVelocities, p.contactVelocities.empty() ? 0 : p.contactVelocities[0].cols());
+        return stackPoints(p.contactVelocities);
       }, "(N, nc, 3) after the step [m/s]")
       .def_property_readonly("contact_normals", [](const Plan& p) {
-        return stackPoints(p.contactNormals, p.contactNormals.empty() ? 0 : p.contactNormals[0].cols());
+        return stackPoints(p.contactNormals);
       }, "(N, nc, 3) ground normals")
-      .def_property_readonly("gaps", [](const Plan& p) { return stackRows(p.gaps, p.gaps.empty() ? 0 : p.gaps[0].size()); },
+      .def_property_readonly("gaps", [](const Plan& p) { return stackRows(p.gaps); },
                              "(N, nc) [m] at the half steps")
       .def_property_readonly("modes", &modesOf, "N lists of 'open' | 'stick' | 'slip'")
       .def_property_readonly("status", [](const Plan& p) { return p.status; })
@@ -178,7 +178,7 @@ void bindIo(py::module_& m) {
       .def_readonly("mean_iteration_rate", &OptimizationOutcome::meanIterationRate, "[Hz]")
       .def_readonly("threads", &OptimizationOutcome::threads)
       .def_property_readonly("controls", [](const OptimizationOutcome& o) {
-        return stackRows(o.controls, o.controls.empty() ? 0 : o.controls[0].size());
+        return stackRows(o.controls);
       }, "(N, nu) before saturation")
       .def_readonly("plan", &OptimizationOutcome::plan)
       .def_readonly("metrics", &OptimizationOutcome::metrics);

@@ -5,7 +5,8 @@
 
 namespace glissade::python {
 
-py::array_t<double> stackRows(const std::vector<Eigen::VectorXd>& rows, Eigen::Index size) {
+py::array_t<double> stackRows(std::span<const Eigen::VectorXd> rows, Eigen::Index size) {
+  if (size < 0) size = rows.empty() ? 0 : rows.front().size();
   py::array_t<double> out({static_cast<py::ssize_t>(rows.size()), static_cast<py::ssize_t>(size)});
   auto a = out.mutable_unchecked<2>();
   for (std::size_t i = 0; i < rows.size(); ++i)
@@ -13,7 +14,8 @@ py::array_t<double> stackRows(const std::vector<Eigen::VectorXd>& rows, Eigen::I
   return out;
 }
 
-py::array_t<double> stackPoints(const std::vector<Matrix3X>& points, Eigen::Index n) {
+py::array_t<double> stackPoints(std::span<const Matrix3X> points, Eigen::Index n) {
+  if (n < 0) n = points.empty() ? 0 : points.front().cols();
   py::array_t<double> out({static_cast<py::ssize_t>(points.size()), static_cast<py::ssize_t>(n), py::ssize_t{3}});
   auto a = out.mutable_unchecked<3>();
   for (std::size_t i = 0; i < points.size(); ++i)

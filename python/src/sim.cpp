@@ -45,8 +45,8 @@ void bindSim(py::module_& m) {
 
   m.def("track_plan", [](const Model& model, const Plan& plan, const TrackingOptions& options) {
     checkPlanFits(model, plan, "plan");
-    const double rate = options.engine == TrackingEngine::Internal ? 1.0 / plan.dt : options.rate;
-    if (const std::string problem = simulatedWorkProblem(plan.dt * plan.knots() * options.loops, rate); !problem.empty())
+    const double simulated = plan.dt * plan.knots() * options.loops;
+    if (const std::string problem = simulatedWorkProblem(simulated, trackingControlRate(options, plan.dt)); !problem.empty())
       throw InputError("", "options.loops", problem);
     py::gil_scoped_release release;
     return trackPlan(model, plan, options);

@@ -113,10 +113,10 @@ void bindSolver(py::module_& m) {
       }, py::arg("callback"), "callback(statistics: dict) after every iteration, on the calling thread; None removes it")
       .def_property_readonly("status", &IlqrSolver::status)
       .def_property_readonly("xs", [](const IlqrSolver& s) {
-        return stackRows({s.xs().begin(), s.xs().end()}, s.problem().nx());
+        return stackRows(s.xs(), s.problem().nx());
       }, "(N + 1, nx) states of the last trajectory")
       .def_property_readonly("us", [](const IlqrSolver& s) {
-        return stackRows({s.us().begin(), s.us().end()}, s.problem().nu());
+        return stackRows(s.us(), s.problem().nu());
       }, "(N, nu) controls before saturation")
       .def_property_readonly("Ks", [](const IlqrSolver& s) { return std::vector<Eigen::MatrixXd>(s.Ks().begin(), s.Ks().end()); },
                              "N feedback gains (nu, ndx) of the last backward pass")

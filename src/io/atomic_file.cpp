@@ -21,7 +21,7 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
   if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
   // Unique per process and thread: concurrent writers of one path never share a temporary file.
   const fs::path temporary = target.string() + ".tmp." + std::to_string(::getpid()) + "." +
-                             std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id()) % 1000000007u);
+                             std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id()));
   const auto fail = [&](const std::string& reason) {
     fs::remove(temporary, ec);
     throw std::runtime_error("cannot write '" + target.string() + "': " + reason);

@@ -209,6 +209,10 @@ const char* toString(TaskMetric metric) {
   return "unknown";
 }
 
+double trackingControlRate(const TrackingOptions& options, double dt) {
+  return options.engine == TrackingEngine::Mujoco ? options.rate : 1.0 / dt;
+}
+
 std::optional<int> controlTicksPerStep(double rate, double dt) {
   const double ticks = rate * dt;
   if (!std::isfinite(ticks) || ticks < 0.5) return std::nullopt;

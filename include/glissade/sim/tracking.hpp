@@ -68,6 +68,10 @@ struct TrackingOptions {
 /// integer >= 1 (to 1e-9 relative), else none.
 std::optional<int> controlTicksPerStep(double rate, double dt);
 
+/// The rate [Hz] at which a plan of step `dt` is executed: options.rate with the mujoco engine,
+/// 1 / dt with the internal one (it steps at the plan's knots).
+double trackingControlRate(const TrackingOptions& options, double dt);
+
 /// Throws InputError naming `file` and the key when `plan` does not belong to `model` (vector
 /// sizes of q, v, u, control, gaps, contact forces) or is not a usable plan (non-finite, non-unit quaternion).
 void checkPlanFits(const Model& model, const Plan& plan, const std::string& file);
