@@ -26,6 +26,7 @@ option(GLISSADE_BUILD_PYTHON "The Python module (pybind11, numpy)" OFF)
 option(GLISSADE_NATIVE "Compile with -march=native (for benchmarks on this machine)" OFF)
 option(GLISSADE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GLISSADE_BUILD_TESTS "Build the test suite" ON)
+option(GLISSADE_BUILD_FUZZERS "The libFuzzer targets of fuzz/ (Clang; best with GLISSADE_SANITIZE)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-unused-parameter)
 if(GLISSADE_NATIVE)
@@ -34,6 +35,16 @@ endif()
 if(GLISSADE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(GLISSADE_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "GLISSADE_BUILD_FUZZERS needs Clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}: "
+                        "configure with -DCMAKE_CXX_COMPILER=clang++-14 (scripts/install-deps.sh installs it)")
+  endif()
+  # Coverage feedback from all of the library's code (its callbacks come with the sanitizers'
+  # runtime, or with libFuzzer's without them); the fuzz targets add libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  add_link_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -79,6 +90,10 @@ endif()
 if(GLISSADE_BUILD_BENCH)
   find_package(benchmark 1.7 REQUIRED)
   add_subdirectory(bench)
+endif()
+
+if(GLISSADE_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 # The installed package: headers, libraries, glissadeConfig.cmake with the components.

@@ -6,10 +6,15 @@ JOBS     ?= $(shell nproc)
 PYTHON   ?= /usr/bin/python3
 RELEASE  := build/release
 SANITIZE := build/sanitize
+FUZZ     := build/fuzz-release
+# Debian's Clang builds the sanitizer tree and the fuzzers (libFuzzer is Clang's).
+CLANGXX  ?= clang++-14
+# Executions of each target in `make fuzz`.
+FUZZ_RUNS ?= 1000000
 VENV     := build/venv
 GLISSADE := $(RELEASE)/apps/glissade/glissade
 
-.PHONY: deps configure build build-cli build-sanitize python demo test test-release test-python test-sanitize bench clean
+.PHONY: deps configure build build-cli build-sanitize python demo test test-release test-python test-sanitize fuzz bench clean
 
 deps:
 	./scripts/install-deps.sh
@@ -25,10 +30,14 @@ build-cli: configure
 	cmake --build $(RELEASE) -j $(JOBS) --target glissade_cli
 
 # The core component alone (no MuJoCo, no report, no command: what find_package(... core) gives),
-# under AddressSanitizer and UndefinedBehaviorSanitizer: one build shows both that the core
-# stands alone and that its code is clean; the Release tree tests the rest.
+# built by Clang under AddressSanitizer and UndefinedBehaviorSanitizer, with the libFuzzer targets
+# of fuzz/ in the same tree: one build shows that the core stands alone and that its code is
+# clean, and fuzzes the readers of robot YAML, URDF, scenario, plan and summary files (the summary
+# target compiles the report's reader, without the page that needs Node.js); the Release tree tests
+# the rest.
 build-sanitize: deps
-	cmake -S . -B $(SANITIZE) -DCMAKE_BUILD_TYPE=Debug -DGLISSADE_SANITIZE=ON -DGLISSADE_WITH_MUJOCO=OFF -DGLISSADE_WITH_REPORT=OFF
+	cmake -S . -B $(SANITIZE) -DCMAKE_CXX_COMPILER=$(CLANGXX) -DCMAKE_BUILD_TYPE=Debug -DGLISSADE_SANITIZE=ON \
+	  -DGLISSADE_BUILD_FUZZERS=ON -DGLISSADE_WITH_MUJOCO=OFF -DGLISSADE_WITH_REPORT=OFF
 	cmake --build $(SANITIZE) -j $(JOBS)
 
 # The Python package as a user installs it: pip in a venv that sees Debian's numpy; the module is
@@ -48,11 +57,27 @@ test-python: python
 	cd $(VENV) && GLISSADE_SOURCE_DIR=$(CURDIR) GLISSADE_CLI=$(CURDIR)/$(GLISSADE) \
 	  bin/python -m pytest -p no:cacheprovider -q $(CURDIR)/tests/python
 
+# Unit and package tests, and a bounded run of each fuzzer (label fuzz: 15 s each from the seed
+# corpus, one fuzzer at a time beside the other tests; any crash fails it). CXX: the package
+# test's downstream project must be built by the same compiler as the sanitized libraries (Eigen's
+# allocation differs between GCC and Clang under ASan).
 test-sanitize: build-sanitize
-	cd $(SANITIZE) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	  ctest --output-on-failure -j $(JOBS) -L 'unit|package'
+	cd $(SANITIZE) && CXX=$(CLANGXX) ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --output-on-failure -j $(JOBS) -L 'unit|package|fuzz'
 
 test: test-release test-python test-sanitize
+
+# The recorded long fuzz runs (docs/reliability.md, "Fuzzing"): an optimized fuzzing build
+# (-O2 -g with asserts, ASan, UBSan, libFuzzer; the core and the report's reader, no tests), then
+# each target for FUZZ_RUNS executions, one after the other at low priority; a crashing input is
+# kept in build/fuzz-findings, the logs in $(FUZZ)/fuzz/long/<target>/fuzz.log.
+fuzz: deps
+	cmake -S . -B $(FUZZ) -DCMAKE_CXX_COMPILER=$(CLANGXX) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g" -DGLISSADE_SANITIZE=ON -DGLISSADE_BUILD_FUZZERS=ON \
+	  -DGLISSADE_WITH_MUJOCO=OFF -DGLISSADE_WITH_REPORT=OFF -DGLISSADE_BUILD_TESTS=OFF \
+	  -DGLISSADE_FUZZ_RUNS=$(FUZZ_RUNS) -DGLISSADE_FUZZ_FINDINGS=$(CURDIR)/build/fuzz-findings
+	cmake --build $(FUZZ) -j $(JOBS)
+	nice -n 19 cmake --build $(FUZZ) --target fuzz_long -- -k
 
 # Benchmarks are built with -march=native in their own tree.
 bench: deps

@@ -9,6 +9,7 @@ packages=(
   libmujoco-dev libqhull-dev                          # the mujoco component
   libcli11-dev                                        # the glissade command
   libgtest-dev libgmock-dev libbenchmark-dev          # tests and benchmarks
+  clang-14 libclang-rt-14-dev                         # the sanitizer tree and the fuzzers (libFuzzer, ASan, UBSan)
   python3-dev pybind11-dev python3-numpy              # the Python module
   python3-venv python3-setuptools python3-wheel python3-pytest python3-matplotlib  # its install, tests, examples
   python3-distributed python3-zarr python3-xarray python3-pandas python3-tqdm python3-yaml  # glissade.batch

@@ -190,10 +190,10 @@ Command addBench(CLI::App& app) {
   sub->add_option("--horizons", args->horizons, "horizons [s], comma separated")->delimiter(',')->type_name("H,...")->capture_default_str();
   sub->add_option("--threads", args->threads, "thread counts, comma separated")->delimiter(',')->type_name("T,...")->capture_default_str();
   sub->add_option("--iterations", args->iterations, "timed iterations per run (after the warm-up)")
-      ->check(CLI::Range(1, kMaxIterations))
+      ->check(numberIn(1, kMaxIterations))
       ->type_name("K")
       ->capture_default_str();
-  sub->add_option("--json", args->json, "also write the results as JSON to FILE")->type_name("FILE");
+  sub->add_option("--json", args->json, "also write the results as JSON to FILE")->check(outputFile())->type_name("FILE");
   return {sub, [args] {
 #ifndef NDEBUG
             std::fprintf(stderr,

@@ -22,21 +22,6 @@ struct CheckModelArguments {
   CheckModelOptions options;
 };
 
-// Accepts a number >= `lower`; the message says what was expected and what was found.
-CLI::Validator atLeast(double lower) {
-  std::ostringstream bound;
-  bound << lower;
-  const std::string expected = "a number >= " + bound.str();
-  return CLI::Validator(
-      [expected, lower](std::string& input) -> std::string {
-        char* end = nullptr;
-        const double value = std::strtod(input.c_str(), &end);
-        if (input.empty() || *end != '\0' || !(value >= lower)) return "expected " + expected + ", got '" + input + "'";
-        return {};
-      },
-      "");
-}
-
 void print(const CheckModelReport& report, std::ostream& os) {
   os << "check-model " << report.model << ": glissade vs MuJoCo " << mujocoVersion() << " on "
      << report.options.samples << " random states (seed " << report.options.seed << ")\n"
@@ -59,16 +44,16 @@ Command addCheckModel(CLI::App& app) {
   auto args = std::make_shared<CheckModelArguments>();
   CLI::App* sub = app.add_subcommand("check-model", "Compare glissade's dynamics with MuJoCo on random states");
   sub->add_option("robot", args->robot, "robot YAML file")->required()->type_name("ROBOT.yaml");
-  sub->add_option("--samples", args->options.samples, "number of random states (>= 1)")
-      ->check(atLeast(1.0))
+  sub->add_option("--samples", args->options.samples, "number of random states (1 to 1e6)")
+      ->check(numberIn(1.0, 1e6))
       ->type_name("N")
       ->capture_default_str();
   sub->add_option("--tol", args->options.tolerance, "largest accepted relative error (>= 0)")
-      ->check(atLeast(0.0))
+      ->check(numberIn(0.0))
       ->type_name("T")
       ->capture_default_str();
   sub->add_option("--seed", args->options.seed, "seed of the random states")->type_name("S")->capture_default_str();
-  sub->add_option("--json", args->json, "also write the report as JSON to FILE")->type_name("FILE");
+  sub->add_option("--json", args->json, "also write the report as JSON to FILE")->check(outputFile())->type_name("FILE");
   return {sub, [args] {
             const Model model = loadRobot(args->robot);
             CheckModelReport report;
@@ -79,7 +64,7 @@ Command addCheckModel(CLI::App& app) {
               return 1;
             }
             print(report, std::cout);
-            if (!args->json.empty()) writeJson(report, args->json);
+            if (!args->json.empty()) writeFileAtomically(args->json, toJson(report));
             return report.passed() ? 0 : 1;
           }};
 }

@@ -56,7 +56,7 @@ Command addMpc(CLI::App& app) {
     double duration = -1.0;
     int threads = -1, every = 1;
     bool quiet = false;
-    bool noReport = false;
+    bool noReport = false, writeFailed = false;
     std::vector<std::string> set;
   };
   auto args = std::make_shared<Args>();
@@ -70,15 +70,17 @@ Command addMpc(CLI::App& app) {
       ->check(CLI::IsMember({"mujoco", "internal"}))
       ->capture_default_str();
   sub->add_option("--duration", args->duration, "simulated time [s] (default: the scenario's mpc.duration)")
-      ->check(CLI::PositiveNumber)
+      ->check(numberIn(1e-3, kMaxSimulatedTime))
       ->type_name("S");
   sub->add_option("--threads", args->threads, "solver threads (default: the scenario's solver.threads; 0: all cores)")
-      ->check(CLI::Range(0, kMaxThreads))
+      ->check(numberIn(0, kMaxThreads))
       ->type_name("N");
   sub->add_option("--set", args->set, "override a scenario entry, key=value (repeatable)");
-  sub->add_option("--every", args->every, "a progress line every K updates")->check(CLI::PositiveNumber)->type_name("K")->capture_default_str();
+  sub->add_option("--every", args->every, "a progress line every K updates")->check(numberIn(1, 1e9))->type_name("K")->capture_default_str();
   sub->add_flag("--quiet", args->quiet, "no progress lines and no summary on stdout");
   sub->add_flag("--no-report", args->noReport, "do not write DIR/report.html");
+  sub->add_flag("--write-failed", args->writeFailed,
+                "also write the outputs of a run that fell or broke down (to look at it; the exit code is still 1)");
   return {sub, [args] {
             const Scenario scenario = loadScenario(args->scenario, parseOverrides(args->set));
             if (args->duration > 0.0)
@@ -107,14 +109,23 @@ Command addMpc(CLI::App& app) {
               std::cerr << "error: MuJoCo cannot simulate robot '" << scenario.model->name() << "': " << e.what() << "\n";
               return 1;
             }
-            writeMpcOutputs(args->out, scenario, report);
-            const std::string page = args->noReport ? std::string() : writeReport(args->out);
+            const std::string failure =
+                report.failed() ? failureReason(report.diverged, report.fallTime, report.fallReason) : std::string();
+            if (!failure.empty() && !args->writeFailed) {  // also with --quiet: the one-line reason
+              if (!args->quiet) print(report, scenario.name);
+              std::fprintf(stderr, "error: %s: %s; nothing written to %s (--write-failed writes the run)\n",
+                           scenario.file.c_str(), failure.c_str(), args->out.c_str());
+              return 1;
+            }
+            const std::string page = commitResult(mpcResultFiles(args->out, scenario, report), !args->noReport);
             if (!args->quiet) {
               print(report, scenario.name);
               std::printf("wrote %s/mpc.json, %s/plan.json (the first plan) and %s/summary.json\n", args->out.c_str(),
                           args->out.c_str(), args->out.c_str());
               if (!page.empty()) std::printf("report: %s\n", page.c_str());
             }
+            if (!failure.empty())
+              std::fprintf(stderr, "error: %s: %s; wrote %s\n", scenario.file.c_str(), failure.c_str(), args->out.c_str());
             return report.failed() ? 1 : 0;
           }};
 }

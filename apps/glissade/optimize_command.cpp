@@ -21,8 +21,8 @@ Command addOptimize(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("optimize", "Optimize a scenario from standing; writes DIR/plan.json, DIR/summary.json and DIR/report.html");
   sub->add_option("scenario", args->scenario, "scenario YAML file")->required();
   sub->add_option("--out", args->out, "output directory")->required()->check(outputDirectory())->type_name("DIR");
-  sub->add_option("--max-iterations", args->maxIterations, "override solver.max_iterations")->check(CLI::Range(1, kMaxIterations));
-  sub->add_option("--threads", args->threads, "threads for the linearization (default: all cores)")->check(CLI::Range(0, kMaxThreads));
+  sub->add_option("--max-iterations", args->maxIterations, "override solver.max_iterations")->check(numberIn(1, kMaxIterations));
+  sub->add_option("--threads", args->threads, "threads for the linearization (default: all cores)")->check(numberIn(0, kMaxThreads));
   sub->add_option("--set", args->set, "override a scenario entry, key=value (repeatable)");
   sub->add_flag("--quiet", args->quiet, "no progress lines");
   sub->add_flag("--no-report", args->noReport, "do not write DIR/report.html");
@@ -45,8 +45,7 @@ Command addOptimize(CLI::App& app) {
                            args->out.c_str());
               return 1;
             }
-            writeOptimizationOutputs(args->out, scenario, outcome);
-            const std::string report = args->noReport ? std::string() : writeReport(args->out);
+            const std::string report = commitResult(optimizationResultFiles(args->out, scenario, outcome), !args->noReport);
             if (!args->quiet) {
               const PlanMetrics& m = outcome.metrics;
               std::printf("%s: %s after %zu iterations, cost %.6g -> %.6g, %.2f s (%.1f Hz)\n", scenario.name.c_str(),

@@ -17,7 +17,7 @@ Command addReport(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "report", "Write a self-contained HTML page of DIR (plan.json; summary.json, trajectory.json, mpc.json when present)");
   sub->add_option("directory", args->directory, "result directory of glissade optimize")->required()->type_name("DIR");
-  sub->add_option("--out", args->out, "the HTML file to write (default: DIR/report.html)")->type_name("FILE");
+  sub->add_option("--out", args->out, "the HTML file to write (default: DIR/report.html)")->check(outputFile())->type_name("FILE");
   return {sub, [args] {
             std::cout << writeReport(args->directory, args->out) << "\n";
             return 0;

@@ -3,6 +3,7 @@
 // Zarr dataset: the command hands over to the Python package (glissade.batch, docs/batch.md).
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -11,6 +12,7 @@
 
 #include "commands.hpp"
 #include "glissade/io/input_error.hpp"
+#include "glissade/io/scenario.hpp"
 #include "glissade/io/sweep.hpp"
 
 namespace glissade::cli {
@@ -21,7 +23,7 @@ struct Args {
   std::string scenario, out, dataset, scheduler;
   std::vector<std::string> set;
   int jobs = 0;
-  bool quiet = false;
+  bool quiet = false, writeFailed = false;
 };
 
 // Replaces this process by `python -c LAUNCHER ARGS` (the interpreter: $GLISSADE_PYTHON, else
@@ -67,8 +69,11 @@ Command addSweep(CLI::App& app) {
                                                                      "(runs on Dask through the Python package; docs/batch.md)")
                              ->excludes(out);
   sub->add_option("--scheduler", args->scheduler, "Dask scheduler address (default: a local cluster); needs --dataset")->needs(dataset);
-  sub->add_option("--jobs", args->jobs, "concurrent optimizations (default: all cores)")->check(CLI::NonNegativeNumber);
+  sub->add_option("--jobs", args->jobs, "concurrent optimizations (default: all cores)")->check(numberIn(0, kMaxThreads));
   sub->add_flag("--quiet", args->quiet, "with --dataset: no progress bar");
+  sub->add_flag("--write-failed", args->writeFailed,
+                "when runs fail, still write the others and the table (the exit code is still 1)")
+      ->excludes(dataset);
   return {sub, [args] {
             std::vector<SweepAxis> axes;  // bad --set: exit 2 before anything runs, here or in Python
             for (const std::string& s : args->set) axes.push_back(parseSweepAxis(s));
@@ -77,6 +82,7 @@ Command addSweep(CLI::App& app) {
             SweepOptions options;
             options.jobs = args->jobs > 0 ? args->jobs : std::max(1u, std::thread::hardware_concurrency());
             options.threadsPerJob = 1;
+            options.writeFailed = args->writeFailed;
             const auto rows = runSweep(args->scenario, axes, args->out, options, [](const SweepRow& r) {
               const PlanMetrics& m = r.metrics;
               if (!r.error.empty() || !r.failure.empty())
@@ -87,14 +93,22 @@ Command addSweep(CLI::App& app) {
                             m.baseYaw, m.liftOffs.size(), m.totalSlipDistance, r.wallTime);
               std::fflush(stdout);
             });
-            writeSweepTable(args->out, rows);
-            std::printf("wrote %s/sweep.csv and %s/sweep.json\n", args->out.c_str(), args->out.c_str());
             int code = 0;
-            for (const SweepRow& r : rows) {
+            for (const SweepRow& r : rows) {  // every failure on stderr too, one line each
               if (!r.error.empty()) code = 2;
               if (!r.failure.empty() && code == 0) code = 1;
+              if (!r.error.empty() || !r.failure.empty())
+                std::fprintf(stderr, "error: %s: run %s: %s\n", args->scenario.c_str(), r.label.c_str(),
+                             (r.error + r.failure).c_str());
             }
-            if (code != 0) std::fprintf(stderr, "error: %s\n", code == 2 ? "some runs had bad input (listed above)" : "some runs failed (listed above)");
+            if (code == 0 || args->writeFailed)
+              std::printf("wrote %s/sweep.csv and %s/sweep.json\n", args->out.c_str(), args->out.c_str());
+            else
+              std::fprintf(stderr, "error: %zu run(s) failed; nothing written to %s (--write-failed writes the others)\n",
+                           static_cast<std::size_t>(std::count_if(rows.begin(), rows.end(), [](const SweepRow& r) {
+                             return !r.error.empty() || !r.failure.empty();
+                           })),
+                           args->out.c_str());
             return code;
           }};
 }

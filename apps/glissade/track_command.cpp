@@ -25,7 +25,7 @@ struct TrackArguments {
   std::string engine = "mujoco", metric = "auto";
   double rate = 400.0;
   int loops = 1;
-  bool quiet = false;
+  bool quiet = false, writeFailed = false;
 };
 
 // The robot YAML of a plan: --robot, else the plan's robot.file (relative to the plan's folder).
@@ -84,14 +84,14 @@ Command addTrack(CLI::App& app) {
       ->check(CLI::IsMember({"mujoco", "internal"}))
       ->capture_default_str();
   CLI::Option* rate = sub->add_option("--rate", args->rate, "control rate [Hz] of the mujoco engine, a multiple of 1/dt")
-                          ->check(CLI::Range(1.0, kMaxPlantRate))
+                          ->check(numberIn(1.0, kMaxPlantRate))
                           ->capture_default_str();
   sub->add_option("--gains", args->gains,
                   "joint PD gains (YAML: kp, kd); default kp " + formatNumber(kDefaultTrackingKp) + " N m/rad, kd " +
                       formatNumber(kDefaultTrackingKd) + " N m s/rad")
       ->type_name("FILE");
   sub->add_option("--loops", args->loops, "replay the plan K times back to back")
-      ->check(CLI::Range(1, 1000))
+      ->check(numberIn(1, 1000))
       ->type_name("K")
       ->capture_default_str();
   sub->add_option("--metric", args->metric, "task metric: auto (from the plan's motion), displacement or yaw")
@@ -99,6 +99,8 @@ Command addTrack(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--robot", args->robot, "robot YAML (default: the plan's robot.file)")->type_name("ROBOT.yaml");
   sub->add_flag("--quiet", args->quiet, "no summary on stdout");
+  sub->add_flag("--write-failed", args->writeFailed,
+                "also write the outputs of a run that fell or broke down (to look at it; the exit code is still 1)");
   return {sub, [args, rate] {
             const LoadedPlan loaded = readPlanJson(args->plan);
             const Model model = loadRobot(robotFile(*args, loaded));
@@ -131,12 +133,19 @@ Command addTrack(CLI::App& app) {
               std::cerr << "error: MuJoCo cannot simulate robot '" << model.name() << "': " << e.what() << "\n";
               return 1;
             }
-            const TrackingSource source{args->plan, loaded.info};
-            writeTrackingOutputs(args->out, model, report, source);
-            if (!args->quiet) {
-              print(model, report, loaded.info.scenario);
-              std::printf("wrote %s/tracking.json and %s/trajectory.json\n", args->out.c_str(), args->out.c_str());
+            const std::string failure =
+                report.failed() ? failureReason(report.diverged, report.fallTime, report.fallReason) : std::string();
+            if (!args->quiet) print(model, report, loaded.info.scenario);
+            if (!failure.empty() && !args->writeFailed) {  // also with --quiet: the one-line reason
+              std::fprintf(stderr, "error: %s: %s; nothing written to %s (--write-failed writes the run)\n",
+                           args->plan.c_str(), failure.c_str(), args->out.c_str());
+              return 1;
             }
+            commitResultFiles(trackingResultFiles(args->out, model, report, TrackingSource{args->plan, loaded.info}));
+            if (!args->quiet)
+              std::printf("wrote %s/tracking.json and %s/trajectory.json\n", args->out.c_str(), args->out.c_str());
+            if (!failure.empty())
+              std::fprintf(stderr, "error: %s: %s; wrote %s\n", args->plan.c_str(), failure.c_str(), args->out.c_str());
             return report.failed() ? 1 : 0;
           }};
 }

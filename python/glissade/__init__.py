@@ -6,7 +6,8 @@ dynamics (load_robot, Model, Data and the kernels), the contact step and its exa
 Python), the iLQR solver (IlqrSolver), scenarios and the optimize pipeline (load_scenario,
 optimize_scenario), plans as numpy arrays (Plan), execution in MuJoCo and MPC (track_plan,
 run_mpc) and the HTML report (Report, Plan.report). SI units; arrays are float64; bad input
-raises InputError (a ValueError) naming the file and the key.
+raises InputError (a ValueError) naming the file and the key; an output that cannot be written raises
+WriteError (an OSError) naming the path and the reason.
 """
 import os
 from typing import Callable, Optional, Union

@@ -5,7 +5,6 @@ is displayed inline (_repr_html_: the page in an iframe); save(path) writes it.
 """
 import html
 import os
-import tempfile
 
 from glissade import _glissade
 
@@ -27,17 +26,13 @@ class Report:
         model = model if model is not None else getattr(plan, "_model", None)
         if model is None:
             raise ValueError("the plan does not know its model: pass model=")
-        with tempfile.TemporaryDirectory() as directory:
-            _glissade.write_output_file(os.path.join(directory, "plan.json"),
-                                        _glissade.plan_to_json(model, plan, getattr(plan, "_scenario_name", "")))
-            return cls(_glissade.report_html(directory))
+        plan_json = _glissade.plan_to_json(model, plan, getattr(plan, "_scenario_name", ""))
+        return cls(_glissade.report_html_of_files({"plan.json": plan_json}))
 
     @classmethod
     def of_outcome(cls, scenario, outcome):
         """The report of an optimization: its plan, the header metrics and the cost per iteration."""
-        with tempfile.TemporaryDirectory() as directory:
-            _glissade.write_optimization_outputs(directory, scenario, outcome)
-            return cls(_glissade.report_html(directory))
+        return cls(_glissade.report_html_of_files(_glissade.optimization_files(scenario, outcome)))
 
     def save(self, path):
         """Writes the page to `path` atomically; returns the path."""

@@ -202,13 +202,20 @@ void bindIo(py::module_& m) {
   m.def("outcome_failure", &outcomeFailure, py::arg("outcome"),
         "Why an outcome is no plan to use: the solver failed, or the plan holds non-finite numbers; '' when usable.");
   m.def("summary_json", &summaryToJson, py::arg("scenario"), py::arg("outcome"), "summary.json as text");
-  m.def("write_optimization_outputs", &writeOptimizationOutputs, py::arg("directory"), py::arg("scenario"), py::arg("outcome"),
-        "DIR/plan.json and DIR/summary.json, atomically");
+  m.def("optimization_files", [](const Scenario& s, const OptimizationOutcome& o) {
+    return optimizationResultFiles("", s, o).files();
+  }, py::arg("scenario"), py::arg("outcome"), "{'plan.json': text, 'summary.json': text} of an outcome");
+  m.def("write_optimization_outputs", [](const std::string& directory, const Scenario& s, const OptimizationOutcome& o) {
+    commitResultFiles(optimizationResultFiles(directory, s, o), resultDirectoryFiles());
+  }, py::arg("directory"), py::arg("scenario"), py::arg("outcome"),
+     "DIR/plan.json and DIR/summary.json, committed together; replaces the result files of an earlier run in DIR "
+     "(report.html, mpc.json, trajectory.json, tracking.json are removed). Raises WriteError (an OSError).");
   m.def("plan_to_json", [](const Model& model, const Plan& plan, const std::string& scenario, const std::string& robotFile) {
     return planToJson(model, plan, {scenario, robotFile});
   }, py::arg("model"), py::arg("plan"), py::arg("scenario") = "", py::arg("robot_file") = "", "plan.json as text");
-  m.def("write_output_file", &writeOutputFile, py::arg("path"), py::arg("content"),
-        "Writes text to `path` atomically (temporary file + rename), creating parent directories. Raises InputError.");
+  m.def("write_output_file", &writeFileAtomically, py::arg("path"), py::arg("content"),
+        "Writes text to `path` atomically (temporary file + rename), creating parent directories. Raises WriteError "
+        "(an OSError) naming the path and the reason.");
   m.def("read_plan", [](const std::string& path) {
     LoadedPlan loaded = readPlanJson(path);
     return py::make_tuple(std::move(loaded.plan), loaded.info.scenario, loaded.info.robotFile);

@@ -1,6 +1,8 @@
 // glissade._glissade: the module's entry point, the exceptions and the array helpers.
 #include "bindings.hpp"
 
+#include "glissade/io/atomic_file.hpp"
+
 #include "glissade/io/input_error.hpp"
 
 namespace glissade::python {
@@ -40,6 +42,9 @@ PYBIND11_MODULE(_glissade, m) {
   inputError.attr("__doc__") =
       "Bad input (a file, a key, an argument): a ValueError whose message names the file and the key; "
       "attributes file, key and expected.";
+  // A file that could not be written: glissade.WriteError, an OSError naming the path and the reason.
+  static py::exception<glissade::WriteError> writeError(m, "WriteError", PyExc_OSError);
+  writeError.attr("__doc__") = "An output file could not be written: an OSError naming the path and the system's reason.";
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
@@ -49,6 +54,8 @@ PYBIND11_MODULE(_glissade, m) {
       error.attr("key") = e.key();
       error.attr("expected") = e.expected();
       PyErr_SetObject(inputError.ptr(), error.ptr());
+    } catch (const glissade::WriteError& e) {
+      PyErr_SetString(writeError.ptr(), e.what());
     }
   });
   bindModel(m);

@@ -5,7 +5,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "glissade/io/atomic_file.hpp"
 #include "glissade/io/plan_io.hpp"
 
 namespace glissade {
@@ -123,11 +122,13 @@ std::string outcomeFailure(const OptimizationOutcome& outcome) {
   return "";
 }
 
-void writeOptimizationOutputs(const std::string& directory, const Scenario& scenario, const OptimizationOutcome& outcome) {
-  const std::filesystem::path dir(directory);
+ResultFiles optimizationResultFiles(const std::string& directory, const Scenario& scenario,
+                                    const OptimizationOutcome& outcome) {
   const std::string robot = std::filesystem::absolute(scenario.robotFile).lexically_normal().string();
-  writePlanJson((dir / "plan.json").string(), *scenario.model, outcome.plan, {scenario.name, robot});
-  writeFileAtomically((dir / "summary.json").string(), summaryToJson(scenario, outcome));
+  ResultFiles files(directory);
+  files.set("plan.json", planToJson(*scenario.model, outcome.plan, {scenario.name, robot}));
+  files.set("summary.json", summaryToJson(scenario, outcome));
+  return files;
 }
 
 }  // namespace glissade

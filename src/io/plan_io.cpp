@@ -3,13 +3,16 @@
 #include <cmath>
 #include <memory>
 #include <optional>
+#include <string>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
 #include "glissade/dynamics/kinematics.hpp"
-#include "glissade/io/atomic_file.hpp"
 #include "glissade/io/input_error.hpp"
 #include "glissade/io/json_reader.hpp"
+#include "glissade/io/scenario.hpp"
+#include "glissade/io/yaml_reader.hpp"
 #include "glissade/model/data.hpp"
 
 namespace glissade {
@@ -105,118 +108,186 @@ std::string planToJson(const Model& model, const Plan& plan, const PlanInfo& inf
   return j.dump();
 }
 
-void writePlanJson(const std::string& path, const Model& model, const Plan& plan, const PlanInfo& info) {
-  writeFileAtomically(path, planToJson(model, plan, info));
-}
-
 namespace {
 
-std::vector<Eigen::VectorXd> vectors(const json& j, const std::string& file, const char* key, std::size_t count) {
-  if (!j.contains(key) || !j[key].is_array() || j[key].size() != count)
-    throw InputError(file, key, "an array of " + std::to_string(count) + " vectors");
-  std::vector<Eigen::VectorXd> out;
-  for (std::size_t n = 0; n < count; ++n) {
-    const json& row = j[key][n];
-    if (!row.is_array()) throw InputError(file, std::string(key) + "[" + std::to_string(n) + "]", "an array of numbers");
-    Eigen::VectorXd v(row.size());
-    for (std::size_t i = 0; i < row.size(); ++i) {
-      if (!row[i].is_number()) throw InputError(file, std::string(key) + "[" + std::to_string(n) + "]", "numbers only");
-      v[i] = row[i].get<double>();
-    }
-    out.push_back(v);
-  }
-  return out;
-}
+/// Checked access to plan.json: every failure is an InputError naming the file, the key (dotted,
+/// with indices: "contact_forces[3]") and what was expected. Numbers are finite and at most
+/// kMaxInputMagnitude in magnitude, like every number of an input.
+class PlanReader {
+ public:
+  explicit PlanReader(std::string file) : file_(std::move(file)) {}
 
-std::vector<Matrix3X> points(const json& j, const std::string& file, const char* key, std::size_t count) {
-  if (!j.contains(key) || !j[key].is_array() || j[key].size() != count)
-    throw InputError(file, key, "an array of " + std::to_string(count) + " lists of 3-vectors");
-  std::vector<Matrix3X> out;
-  for (std::size_t n = 0; n < count; ++n) {
-    const json& row = j[key][n];
-    Matrix3X m(3, row.size());
-    for (std::size_t i = 0; i < row.size(); ++i) {
-      if (!row[i].is_array() || row[i].size() != 3)
-        throw InputError(file, std::string(key) + "[" + std::to_string(n) + "]", "3-vectors");
-      for (int c = 0; c < 3; ++c) m(c, i) = row[i][c].get<double>();
-    }
-    out.push_back(m);
+  [[noreturn]] void fail(const std::string& key, const std::string& expected) const { throw InputError(file_, key, expected); }
+
+  const json& member(const json& object, const std::string& key, const char* name, const std::string& expected) const {
+    if (!object.is_object() || !object.contains(name)) fail(key, expected + " (missing)");
+    return object.at(name);
   }
-  return out;
-}
+  std::string string(const json& object, const std::string& key, const char* name) const {
+    const json& v = member(object, key, name, "a string");
+    if (!v.is_string()) fail(key, "a string");
+    return v.get<std::string>();
+  }
+  bool boolean(const json& object, const std::string& key, const char* name) const {
+    const json& v = member(object, key, name, "true or false");
+    if (!v.is_boolean()) fail(key, "true or false");
+    return v.get<bool>();
+  }
+  static bool finite(const json& v) {
+    return v.is_number() && std::isfinite(v.get<double>()) && std::abs(v.get<double>()) <= kMaxInputMagnitude;
+  }
+  double number(const json& v, const std::string& key) const {
+    if (!finite(v)) fail(key, "a finite number of magnitude at most " + formatNumber(kMaxInputMagnitude));
+    return v.get<double>();
+  }
+  double inRange(const json& object, const std::string& key, const char* name, double lo, double hi) const {
+    const std::string expected = "a number in [" + formatNumber(lo) + ", " + formatNumber(hi) + "]";
+    const double x = number(member(object, key, name, expected), key);
+    if (!(x >= lo && x <= hi)) fail(key, expected + " (got " + formatNumber(x) + ")");
+    return x;
+  }
+  /// `j[key]`: an array of `count` rows, each of `width` numbers.
+  std::vector<Eigen::VectorXd> rows(const json& j, const char* key, std::size_t count, long width) const {
+    const json& a = member(j, key, key, "an array of " + std::to_string(count) + " rows");
+    if (!a.is_array() || a.size() != count) fail(key, "an array of " + std::to_string(count) + " rows (knots + 1 or knots)");
+    std::vector<Eigen::VectorXd> out;
+    out.reserve(count);
+    for (std::size_t n = 0; n < count; ++n) {
+      const json& row = a[n];
+      const std::string k = indexKey(key, n);
+      if (!row.is_array() || static_cast<long>(row.size()) != width)
+        fail(k, "an array of " + std::to_string(width) + " numbers (as every row of " + key + ")");
+      Eigen::VectorXd v(row.size());
+      for (std::size_t i = 0; i < row.size(); ++i) {
+        if (!finite(row[i]))
+          fail(k, "finite numbers of magnitude at most " + formatNumber(kMaxInputMagnitude) + " (entry " + std::to_string(i) + ")");
+        v[static_cast<Eigen::Index>(i)] = row[i].get<double>();
+      }
+      out.push_back(std::move(v));
+    }
+    return out;
+  }
+  /// `j[key]`: an array of `count` rows, each a list of `contacts` 3-vectors of numbers.
+  std::vector<Matrix3X> points(const json& j, const char* key, std::size_t count, long contacts) const {
+    const json& a = member(j, key, key, "an array of " + std::to_string(count) + " rows");
+    if (!a.is_array() || a.size() != count) fail(key, "an array of " + std::to_string(count) + " rows of 3-vectors");
+    std::vector<Matrix3X> out;
+    out.reserve(count);
+    for (std::size_t n = 0; n < count; ++n) {
+      const json& row = a[n];
+      const std::string k = indexKey(key, n);
+      const std::string expected = std::to_string(contacts) + " 3-vectors of finite numbers (one per contact point)";
+      if (!row.is_array() || static_cast<long>(row.size()) != contacts) fail(k, expected);
+      Matrix3X m(3, row.size());
+      for (std::size_t i = 0; i < row.size(); ++i) {
+        if (!row[i].is_array() || row[i].size() != 3) fail(k, expected);
+        for (int c = 0; c < 3; ++c) m(c, static_cast<Eigen::Index>(i)) = number(row[i][c], indexKey(k, i));
+      }
+      out.push_back(std::move(m));
+    }
+    return out;
+  }
+
+ private:
+  std::string file_;
+};
 
 // The flat ground of height `height` (a JSON number).
-std::shared_ptr<const Ground> groundOf(const std::string& file, const json& height) {
-  if (!height.is_number() || !std::isfinite(height.get<double>())) throw InputError(file, "ground", "a finite ground height");
-  return std::make_shared<const FlatGround>(height.get<double>());
+std::shared_ptr<const Ground> groundOf(const PlanReader& r, const json& height, const std::string& key) {
+  return std::make_shared<const FlatGround>(r.number(height, key));
 }
 
 // The ground of a plan from its type and geometry (the types this version can rebuild).
-std::shared_ptr<const Ground> groundFromJson(const std::string& file, const json& g) {
-  const std::string type = g.at("type").get<std::string>();
-  if (type != "flat") throw InputError(file, "ground.type", "a ground this version can rebuild: flat (got '" + type + "')");
-  const json& planes = g.at("planes");
-  if (!planes.is_array() || planes.size() != 1) throw InputError(file, "ground.planes", "one plane for flat ground");
-  return groundOf(file, planes.at(0).at("point").at(2));
+std::shared_ptr<const Ground> groundFromJson(const PlanReader& r, const json& j) {
+  const json& g = r.member(j, "ground", "ground", "the ground {type, planes}");
+  const std::string type = r.string(g, "ground.type", "type");
+  if (type != "flat") r.fail("ground.type", "a ground this version can rebuild: flat (got '" + type + "')");
+  const json& planes = r.member(g, "ground.planes", "planes", "one plane for flat ground");
+  if (!planes.is_array() || planes.size() != 1) r.fail("ground.planes", "one plane for flat ground");
+  const json& point = r.member(planes[0], "ground.planes[0].point", "point", "a point [x, y, z]");
+  if (!point.is_array() || point.size() != 3) r.fail("ground.planes[0].point", "a point [x, y, z]");
+  return groundOf(r, point[2], "ground.planes[0].point[2]");
 }
 
 }  // namespace
 
 LoadedPlan readPlanJson(const std::string& path) {
   const json j = readJsonFile(path, "plan file");
-  const std::string format = j.is_object() ? j.value("format", "") : "";
+  const std::string format = j.is_object() && j.contains("format") && j["format"].is_string() ? j["format"].get<std::string>() : "";
   if (format != "glissade-plan-2" && format != "glissade-plan-1")
     throw InputError(path, "format", "a glissade plan (format glissade-plan-2, or glissade-plan-1 of earlier versions)");
   const bool first = format == "glissade-plan-1";  // feet instead of contacts, flat ground only
+  PlanReader r(path);
   LoadedPlan out;
-  try {
-    out.info.scenario = j.at("scenario").get<std::string>();
-    out.info.robotFile = j.at("robot").at("file").get<std::string>();
-    Plan& p = out.plan;
-    p.dt = j.at("dt").get<double>();
-    p.contact.mu = j.at("mu").get<double>();
-    if (j.contains("contact_model")) {  // absent in plans written before it was recorded: defaults
-      const json& c = j.at("contact_model");
-      p.contact.c1 = c.at("c1").get<double>();
-      p.contact.c2 = c.at("c2").get<double>();
-      p.contact.c3 = c.at("c3").get<double>();
-      p.contact.driftCompensation = c.at("drift_compensation").get<bool>();
-      if (first) p.contact.ground = groundOf(path, c.at("ground_height"));
-      const std::optional<FrictionModel> friction = frictionModelFromString(c.at("friction").get<std::string>());
-      if (!friction) throw InputError(path, "contact_model.friction", "relaxed or coulomb");
-      p.contact.friction = *friction;
-    }
-    if (!first) p.contact.ground = groundFromJson(path, j.at("ground"));
-    if (const char* bad = invalidContactOption(p.contact))
-      throw InputError(path, "contact_model", std::string("valid contact options (") + bad + ")");
-    const std::size_t N = j.at("knots").get<std::size_t>();
-    if (!(p.dt > 0.0) || N == 0) throw InputError(path, "dt", "a positive time step and at least one knot");
-    p.q = vectors(j, path, "q", N + 1);
-    p.v = vectors(j, path, "v", N + 1);
-    p.u = vectors(j, path, "u", N);
-    p.control = vectors(j, path, "control", N);
-    p.contactPositions = points(j, path, first ? "foot_positions" : "contact_positions", N + 1);
-    p.contactForces = points(j, path, first ? "foot_forces" : "contact_forces", N);
-    p.contactVelocities = points(j, path, first ? "foot_velocities" : "contact_velocities", N);
+  out.info.scenario = r.string(j, "scenario", "scenario");
+  out.info.robotFile = r.string(r.member(j, "robot", "robot", "the robot {name, file, ...}"), "robot.file", "file");
+  Plan& p = out.plan;
+  // The ranges of a scenario's dt and mu (io/scenario.cpp).
+  p.dt = r.inRange(j, "dt", "dt", 1e-5, 1.0);
+  p.contact.mu = r.inRange(j, "mu", "mu", 1e-3, 10.0);
+  if (j.contains("contact_model")) {  // absent in plans written before it was recorded: defaults
+    const json& c = j.at("contact_model");
+    p.contact.c1 = r.inRange(c, "contact_model.c1", "c1", -kMaxContactExponent, kMaxContactExponent);
+    p.contact.c2 = r.number(r.member(c, "contact_model.c2", "c2", "a number"), "contact_model.c2");
+    p.contact.c3 = r.number(r.member(c, "contact_model.c3", "c3", "a number"), "contact_model.c3");
+    p.contact.driftCompensation = r.boolean(c, "contact_model.drift_compensation", "drift_compensation");
     if (first) {
-      Matrix3X up = Matrix3X::Zero(3, p.contactForces[0].cols());
-      up.row(2).setOnes();
-      p.contactNormals.assign(N, up);
-    } else
-      p.contactNormals = points(j, path, "contact_normals", N);
-    p.gaps = vectors(j, path, "gaps", N);
-    for (std::size_t n = 0; n < N; ++n) {
-      std::vector<ContactMode> modes;
-      for (const json& m : j.at("contact").at(n)) {
-        const std::string s = m.get<std::string>();
-        modes.push_back(s == "open" ? ContactMode::Open : s == "slip" ? ContactMode::Slip : ContactMode::Stick);
-      }
-      p.modes.push_back(modes);
+      const std::string key = "contact_model.ground_height";
+      p.contact.ground = groundOf(r, r.member(c, key, "ground_height", "a number"), key);
     }
-    p.status.assign(N, StepStatus::Ok);
-  } catch (const json::exception& e) {
-    throw InputError(path, "", std::string("a complete glissade plan (") + e.what() + ")");
+    const std::optional<FrictionModel> friction = frictionModelFromString(r.string(c, "contact_model.friction", "friction"));
+    if (!friction) r.fail("contact_model.friction", "relaxed or coulomb");
+    p.contact.friction = *friction;
   }
+  if (!first) p.contact.ground = groundFromJson(r, j);
+  if (const char* bad = invalidContactOption(p.contact))
+    r.fail("contact_model", std::string("valid contact options (") + bad + ")");
+  const json& knots = r.member(j, "knots", "knots", "the number of steps");
+  if (!knots.is_number_integer() || knots.get<long long>() < 1 || knots.get<long long>() > kMaxKnots)
+    r.fail("knots", "an integer in [1, " + std::to_string(kMaxKnots) + "]");
+  const std::size_t N = knots.get<std::size_t>();
+  // Row widths, from the first rows: q has nq = 7 + nu entries, v nq - 1, u and control nu;
+  // every contact row nc.
+  const json& q = r.member(j, "q", "q", "an array of configurations");
+  if (!q.is_array() || q.empty() || !q[0].is_array() || q[0].size() < 8)
+    r.fail("q[0]", "a configuration of at least 8 numbers (base position, quaternion, joints)");
+  const long nq = static_cast<long>(q[0].size());
+  p.q = r.rows(j, "q", N + 1, nq);
+  const long nv = nq - 1, nu = nq - 7;
+  p.v = r.rows(j, "v", N + 1, nv);
+  p.u = r.rows(j, "u", N, nu);
+  p.control = r.rows(j, "control", N, nu);
+  const char* positions = first ? "foot_positions" : "contact_positions";
+  const json& rows = r.member(j, positions, positions, "an array of rows of 3-vectors");
+  const long nc = rows.is_array() && !rows.empty() && rows[0].is_array() ? static_cast<long>(rows[0].size()) : 0;
+  if (nc < 1) r.fail(indexKey(positions, 0), "at least one 3-vector (one per contact point)");
+  p.contactPositions = r.points(j, positions, N + 1, nc);
+  p.contactForces = r.points(j, first ? "foot_forces" : "contact_forces", N, nc);
+  p.contactVelocities = r.points(j, first ? "foot_velocities" : "contact_velocities", N, nc);
+  if (first) {
+    Matrix3X up = Matrix3X::Zero(3, nc);
+    up.row(2).setOnes();
+    p.contactNormals.assign(N, up);
+  } else {
+    p.contactNormals = r.points(j, "contact_normals", N, nc);
+  }
+  p.gaps = r.rows(j, "gaps", N, nc);
+  const json& modes = r.member(j, "contact", "contact", "an array of contact modes per step");
+  if (!modes.is_array() || modes.size() != N) r.fail("contact", "an array of " + std::to_string(N) + " rows of contact modes");
+  for (std::size_t n = 0; n < N; ++n) {
+    const std::string k = indexKey("contact", n);
+    const std::string expected = std::to_string(nc) + " of \"open\", \"stick\" or \"slip\"";
+    if (!modes[n].is_array() || static_cast<long>(modes[n].size()) != nc) r.fail(k, expected);
+    std::vector<ContactMode> row;
+    for (const json& m : modes[n]) {
+      if (m == "open") row.push_back(ContactMode::Open);
+      else if (m == "stick") row.push_back(ContactMode::Stick);
+      else if (m == "slip") row.push_back(ContactMode::Slip);
+      else r.fail(k, expected);
+    }
+    p.modes.push_back(std::move(row));
+  }
+  p.status.assign(N, StepStatus::Ok);
   return out;
 }
 

@@ -1,5 +1,6 @@
 #include "glissade/io/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -25,18 +26,24 @@ class ScenarioParser {
                              "initial_guess", "costs", "solver", "mpc"});
     Scenario s;
     s.file = y_.file();
-    s.name = root_["name"] ? y_.string(root_["name"], "name") : fs::path(y_.file()).stem().string();
+    s.name = root_["name"] ? y_.name(root_["name"], "name") : fs::path(y_.file()).stem().string();
     const std::string robot = y_.string(y_.required(root_, "", "robot"), "robot");
     const fs::path robotPath = fs::path(y_.file()).parent_path() / robot;
     s.robotFile = robotPath.lexically_normal().string();
     s.model = std::make_shared<const Model>(loadRobot(s.robotFile));
     model_ = s.model.get();
+    size_ = robotSize(*model_);
 
     s.stepper.dt = root_["dt"] ? y_.inRange(root_["dt"], "dt", 1e-5, 1.0) : 0.01;
     s.horizon = y_.positive(y_.required(root_, "", "horizon"), "horizon");
-    s.knots = static_cast<int>(std::lround(s.horizon / s.stepper.dt));
-    if (s.knots < 1) y_.fail("horizon", "at least one time step dt");
-    if (s.knots > kMaxKnots) y_.fail("horizon", "at most " + std::to_string(kMaxKnots) + " time steps");
+    // The step count is checked as a double: rounded into an int first, a horizon of 2^32 + 100
+    // steps would wrap around to a valid-looking 100.
+    const double steps = std::round(s.horizon / s.stepper.dt);
+    if (steps < 1.0) y_.fail("horizon", "at least one time step dt");
+    if (!(steps <= kMaxKnots))
+      y_.fail("horizon", "at most " + std::to_string(kMaxKnots) + " time steps (got " + formatNumber(steps) + " of dt " +
+                             formatNumber(s.stepper.dt) + " s)");
+    s.knots = static_cast<int>(steps);
     s.stepper.contact.mu = root_["mu"] ? y_.inRange(root_["mu"], "mu", 1e-3, 10.0) : 0.7;
     if (root_["contact"]) parseContact(root_["contact"], s.stepper.contact);
     if (root_["input_saturation"]) s.stepper.saturateInputs = y_.boolean(root_["input_saturation"], "input_saturation");
@@ -71,11 +78,24 @@ class ScenarioParser {
 
   void parseContact(const YAML::Node& n, ContactOptions& c) const {
     y_.checkKeys(n, "contact", {"c1", "c2", "c3", "drift_compensation", "ground_height", "friction", "solver"});
-    if (n["c1"]) c.c1 = y_.number(n["c1"], "contact.c1");
-    if (n["c2"]) c.c2 = y_.nonNegative(n["c2"], "contact.c2");
-    if (n["c3"]) c.c3 = y_.positive(n["c3"], "contact.c3");
+    if (n["c1"]) c.c1 = y_.inRange(n["c1"], "contact.c1", -kMaxContactExponent, kMaxContactExponent);
+    if (n["c2"]) {
+      c.c2 = y_.nonNegative(n["c2"], "contact.c2");
+      if (!(c.c2 <= kMaxContactSharpness / size_))
+        y_.fail("contact.c2", "at most " + formatNumber(kMaxContactSharpness / size_) + " 1/m (" + formatNumber(kMaxContactSharpness) +
+                                  " / L, L = " + formatNumber(size_) + " m the size of robot '" + model_->name() + "'; got " +
+                                  formatNumber(c.c2) + ")");
+    }
+    if (n["c3"]) {
+      c.c3 = y_.positive(n["c3"], "contact.c3");
+      const double m = model_->totalMass(), lo = m / kContactMassRatio, hi = m * kContactMassRatio;
+      if (!(c.c3 >= lo && c.c3 <= hi))
+        y_.fail("contact.c3", "a mass in [" + formatNumber(lo) + ", " + formatNumber(hi) + "] kg (" +
+                                  formatNumber(kContactMassRatio) + " times less or more than the " + formatNumber(m) +
+                                  " kg of robot '" + model_->name() + "'; got " + formatNumber(c.c3) + ")");
+    }
     if (n["drift_compensation"]) c.driftCompensation = y_.boolean(n["drift_compensation"], "contact.drift_compensation");
-    if (n["ground_height"]) c.ground = std::make_shared<const FlatGround>(y_.number(n["ground_height"], "contact.ground_height"));
+    if (n["ground_height"]) c.ground = std::make_shared<const FlatGround>(distance(n["ground_height"], "contact.ground_height"));
     if (n["friction"]) {
       const std::string f = y_.string(n["friction"], "contact.friction");
       const std::optional<FrictionModel> model = frictionModelFromString(f);
@@ -87,6 +107,29 @@ class ScenarioParser {
       if (q["tolerance"]) c.qp.tolerance = y_.inRange(q["tolerance"], "contact.solver.tolerance", 1e-16, 1e-3);
       if (q["max_iterations"]) c.qp.maxIterations = y_.integer(q["max_iterations"], "contact.solver.max_iterations", 1, 1000);
     }
+  }
+
+  /// " (k L<per>, L = ... m the size of robot '...')": how a limit derives from the robot's size.
+  std::string sizes(double k, const std::string& per = "") const {
+    return " (" + formatNumber(k) + " L" + per + ", L = " + formatNumber(size_) + " m the size of robot '" + model_->name() + "')";
+  }
+
+  /// A world coordinate [m] within kMaxDistanceInRobotSizes robot sizes of the origin.
+  double distance(const YAML::Node& n, const std::string& key) const {
+    const double x = y_.number(n, key), limit = kMaxDistanceInRobotSizes * size_;
+    if (!(std::abs(x) <= limit))
+      y_.fail(key, "at most " + formatNumber(limit) + " m from the origin" + sizes(kMaxDistanceInRobotSizes) + " (got " +
+                       formatNumber(x) + ")");
+    return x;
+  }
+
+  /// A 3-vector whose entries are each at most `limit` in magnitude (`what`: its unit and origin).
+  Eigen::Vector3d bounded(const YAML::Node& n, const std::string& key, double limit, const std::string& what) const {
+    const Eigen::Vector3d v = y_.numbers(n, key, 3);
+    for (int i = 0; i < 3; ++i)
+      if (!(std::abs(v[i]) <= limit))
+        y_.fail(indexKey(key, i), "at most " + formatNumber(limit) + " " + what + " (got " + formatNumber(v[i]) + ")");
+    return v;
   }
 
   static Eigen::Quaterniond yawRotation(double degrees) {
@@ -101,21 +144,43 @@ class ScenarioParser {
     const std::string key = "initial_state";
     y_.checkKeys(n, key, {"base_position", "base_yaw", "joints", "base_linear_velocity", "base_angular_velocity",
                           "joint_velocities"});
-    if (n["base_position"]) x.head<3>() = y_.numbers(n["base_position"], joinKey(key, "base_position"), 3);
+    if (n["base_position"])
+      x.head<3>() = bounded(n["base_position"], joinKey(key, "base_position"), kMaxDistanceInRobotSizes * size_,
+                            "m from the origin" + sizes(kMaxDistanceInRobotSizes));
     if (n["base_yaw"]) {
-      const Eigen::Quaterniond q = yawRotation(y_.number(n["base_yaw"], joinKey(key, "base_yaw"))) *
+      const std::string k = joinKey(key, "base_yaw");
+      const Eigen::Quaterniond q = yawRotation(y_.inRange(n["base_yaw"], k, -kMaxYawDegrees, kMaxYawDegrees)) *
                                    Eigen::Quaterniond(x[6], x[3], x[4], x[5]);
       x.segment<4>(3) << q.x(), q.y(), q.z(), q.w();
     }
     if (const YAML::Node j = n["joints"])
-      for (const auto& [name, value] : y_.entries(j, joinKey(key, "joints")))
-        x[7 + joint(name, joinKey(joinKey(key, "joints"), name))] = y_.number(value, joinKey(joinKey(key, "joints"), name));
-    if (n["base_linear_velocity"]) x.segment<3>(nq) = y_.numbers(n["base_linear_velocity"], joinKey(key, "base_linear_velocity"), 3);
-    if (n["base_angular_velocity"]) x.segment<3>(nq + 3) = y_.numbers(n["base_angular_velocity"], joinKey(key, "base_angular_velocity"), 3);
+      for (const auto& [name, value] : y_.entries(j, joinKey(key, "joints"))) {
+        const std::string k = joinKey(joinKey(key, "joints"), name);
+        const int index = joint(name, k);
+        const double q = y_.number(value, k), lower = model_->positionLower()[index], upper = model_->positionUpper()[index];
+        if (!(q >= lower - kJointLimitTolerance && q <= upper + kJointLimitTolerance))
+          y_.fail(k, "a value within the joint limits [" + formatNumber(lower) + ", " + formatNumber(upper) + "] of robot '" +
+                         model_->name() + "' (got " + formatNumber(q) + ")");
+        x[7 + index] = q;
+      }
+    if (n["base_linear_velocity"]) {
+      const double limit = kMaxBaseSpeedInRobotSizes * size_;
+      x.segment<3>(nq) = bounded(n["base_linear_velocity"], joinKey(key, "base_linear_velocity"), limit,
+                                 "m/s" + sizes(kMaxBaseSpeedInRobotSizes, " per second"));
+    }
+    if (n["base_angular_velocity"])
+      x.segment<3>(nq + 3) =
+          bounded(n["base_angular_velocity"], joinKey(key, "base_angular_velocity"), kMaxBaseAngularSpeed, "rad/s");
     if (const YAML::Node j = n["joint_velocities"])
-      for (const auto& [name, value] : y_.entries(j, joinKey(key, "joint_velocities")))
-        x[nq + 6 + joint(name, joinKey(joinKey(key, "joint_velocities"), name))] =
-            y_.number(value, joinKey(joinKey(key, "joint_velocities"), name));
+      for (const auto& [name, value] : y_.entries(j, joinKey(key, "joint_velocities"))) {
+        const std::string k = joinKey(joinKey(key, "joint_velocities"), name);
+        const int index = joint(name, k);
+        const double v = y_.number(value, k), limit = model_->velocityLimit()[index];
+        if (!(std::abs(v) <= limit))
+          y_.fail(k, "a speed within the velocity limit " + formatNumber(limit) + " of robot '" + model_->name() + "' (got " +
+                         formatNumber(v) + ")");
+        x[nq + 6 + index] = v;
+      }
     return x;
   }
 
@@ -131,7 +196,18 @@ class ScenarioParser {
     if (n["regularization_initial"]) o.regularizationInitial = y_.nonNegative(n["regularization_initial"], "solver.regularization_initial");
     if (n["regularization_min"]) o.regularizationMin = y_.positive(n["regularization_min"], "solver.regularization_min");
     if (n["regularization_max"]) o.regularizationMax = y_.positive(n["regularization_max"], "solver.regularization_max");
-    if (o.regularizationMax < o.regularizationMin) y_.fail("solver.regularization_max", "a value >= solver.regularization_min");
+    // The bounds must not contradict each other (ilqr.hpp keeps mu in [min, max] and starts it
+    // at initial <= max); the message names a key the file sets, with the value it contradicts.
+    const std::string min = formatNumber(o.regularizationMin), max = formatNumber(o.regularizationMax);
+    if (o.regularizationMax < o.regularizationMin) {
+      if (n["regularization_max"])
+        y_.fail("solver.regularization_max", "a value >= solver.regularization_min (" + min + "; got " + max + ")");
+      y_.fail("solver.regularization_min", "a value <= solver.regularization_max (" + max + "; got " + min + ")");
+    }
+    if (o.regularizationInitial > o.regularizationMax)
+      y_.fail(n["regularization_initial"] ? "solver.regularization_initial" : "solver.regularization_max",
+              "solver.regularization_initial <= solver.regularization_max (got " + formatNumber(o.regularizationInitial) +
+                  " > " + max + ")");
     if (n["line_search_trials"]) o.lineSearchMaxTrials = y_.integer(n["line_search_trials"], "solver.line_search_trials", 1, 60);
   }
 
@@ -159,8 +235,17 @@ class ScenarioParser {
         y_.checkKeys(d[i], dk, {"force", "start", "duration"});
         BaseDisturbance b;
         b.force = y_.numbers(y_.required(d[i], dk, "force"), joinKey(dk, "force"), 3);
-        b.start = y_.nonNegative(y_.required(d[i], dk, "start"), joinKey(dk, "start"));
+        const double weight = model_->totalMass() * model_->gravity().norm(), limit = kMaxPushInRobotWeights * weight;
+        if (!(b.force.norm() <= limit))
+          y_.fail(joinKey(dk, "force"), "a force of at most " + formatNumber(limit) + " N (" +
+                                            formatNumber(kMaxPushInRobotWeights) + " times the " + formatNumber(weight) +
+                                            " N weight of robot '" + model_->name() + "'; got " + formatNumber(b.force.norm()) +
+                                            " N)");
+        b.start = y_.inRange(y_.required(d[i], dk, "start"), joinKey(dk, "start"), 0.0, kMaxSimulatedTime);
         b.duration = y_.positive(y_.required(d[i], dk, "duration"), joinKey(dk, "duration"));
+        if (!(b.duration <= kMaxSimulatedTime))
+          y_.fail(joinKey(dk, "duration"),
+                  "at most " + formatNumber(kMaxSimulatedTime) + " s (got " + formatNumber(b.duration) + ")");
         m.disturbances.push_back(b);
       }
     }
@@ -171,10 +256,17 @@ class ScenarioParser {
   const YAML::Node& root_;
   const CostTermRegistry& registry_;
   const Model* model_ = nullptr;
+  double size_ = 1.0;  ///< robotSize(*model_) [m]
   Eigen::VectorXd x0_;
 };
 
 }  // namespace
+
+double robotSize(const Model& model) {
+  double radius = 0.0;
+  for (const ContactPoint& c : model.contacts()) radius = std::max(radius, c.radius);
+  return std::max({model.reach() + radius, model.qNominal()[2], 1e-3});
+}
 
 std::string simulatedWorkProblem(double duration, double rate) {
   if (!(duration <= kMaxSimulatedTime))

@@ -1,15 +1,18 @@
 #include "glissade/io/sweep.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <filesystem>
 #include <mutex>
 #include <set>
 #include <sstream>
+#include <system_error>
 #include <thread>
 
 #include <nlohmann/json.hpp>
 
 #include "glissade/io/atomic_file.hpp"
+#include "glissade/io/result_files.hpp"
 #include "glissade/io/input_error.hpp"
 
 namespace glissade {
@@ -90,8 +93,23 @@ std::vector<SweepRow> runSweep(const std::string& scenarioFile, const std::vecto
                                const std::string& outputDirectory, const SweepOptions& options,
                                const std::function<void(const SweepRow&)>& progress) {
   if (const std::string problem = outputDirectoryProblem(outputDirectory); !problem.empty()) throw InputError("", "--out", problem);
+  std::size_t runs = 1;
+  for (const SweepAxis& axis : axes) {
+    runs = axis.values.size() > kMaxSweepRuns ? kMaxSweepRuns + 1 : std::min(runs * axis.values.size(), kMaxSweepRuns + 1);
+    if (runs > kMaxSweepRuns)
+      throw InputError("", "--set", "at most " + std::to_string(kMaxSweepRuns) + " runs (the product of the value counts)");
+  }
   const auto combos = combinations(axes);
   const std::vector<std::string> labels = uniqueLabels(combos);
+  // Bad input in any run ends the sweep before it starts: nothing is run or written.
+  for (std::size_t k = 0; k < combos.size(); ++k) {
+    try {
+      loadScenario(scenarioFile, combos[k]);
+    } catch (const InputError& e) {
+      throw InputError(e.file(), e.key(), e.expected() + " (in run " + labels[k] + ")");
+    }
+  }
+  const std::string staging = stagingDirectory(outputDirectory);
   std::vector<SweepRow> rows(combos.size());
   std::atomic<std::size_t> next{0};
   std::mutex progressMutex;
@@ -107,14 +125,14 @@ std::vector<SweepRow> runSweep(const std::string& scenarioFile, const std::vecto
         const OptimizationOutcome outcome = optimizeScenario(scenario, o);
         row.failure = outcomeFailure(outcome);
         if (row.failure.empty())
-          writeOptimizationOutputs((std::filesystem::path(outputDirectory) / row.label).string(), scenario, outcome);
+          commitResultFiles(optimizationResultFiles((std::filesystem::path(staging) / row.label).string(), scenario, outcome));
         row.status = toString(outcome.status);
         row.converged = converged(outcome.status);
         row.iterations = static_cast<int>(outcome.iterations.size());
         row.finalCost = outcome.finalCost;
         row.wallTime = outcome.wallTime;
         row.metrics = outcome.metrics;
-      } catch (const InputError& e) {
+      } catch (const InputError& e) {  // the scenario changed on disk since it was checked
         row.status = "bad input";
         row.error = e.what();
       } catch (const std::exception& e) {  // the work failed (e.g. memory): this run only, never the sweep
@@ -128,9 +146,34 @@ std::vector<SweepRow> runSweep(const std::string& scenarioFile, const std::vecto
     }
   };
   std::vector<std::thread> threads;
-  for (int j = 1; j < std::max(1, options.jobs); ++j) threads.emplace_back(worker);
+  for (int j = 1; j < std::max(1, options.jobs); ++j) {
+    try {
+      threads.emplace_back(worker);
+    } catch (const std::system_error&) {  // the system has no more threads: fewer jobs run the runs
+      break;
+    }
+  }
   worker();
   for (std::thread& t : threads) t.join();
+
+  const bool allSucceeded =
+      std::all_of(rows.begin(), rows.end(), [](const SweepRow& r) { return r.error.empty() && r.failure.empty(); });
+  if (!allSucceeded && !options.writeFailed) {
+    std::error_code ignored;
+    std::filesystem::remove_all(staging, ignored);
+    return rows;
+  }
+  ResultFiles table(staging);
+  table.set("sweep.csv", sweepCsv(rows));
+  table.set("sweep.json", sweepJson(rows));
+  try {
+    commitResultFiles(table);
+  } catch (const WriteError&) {
+    std::error_code ignored;
+    std::filesystem::remove_all(staging, ignored);
+    throw;
+  }
+  commitStagedEntries(staging, outputDirectory);
   return rows;
 }
 
@@ -182,12 +225,6 @@ std::string sweepJson(const std::vector<SweepRow>& rows) {
     out.push_back(o);
   }
   return out.dump(2);
-}
-
-void writeSweepTable(const std::string& outputDirectory, const std::vector<SweepRow>& rows) {
-  const std::filesystem::path dir(outputDirectory);
-  writeFileAtomically((dir / "sweep.csv").string(), sweepCsv(rows));
-  writeFileAtomically((dir / "sweep.json").string(), sweepJson(rows));
 }
 
 }  // namespace glissade

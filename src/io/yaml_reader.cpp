@@ -8,16 +8,24 @@
 #include <set>
 #include <sstream>
 
+#include <yaml-cpp/depthguard.h>
+
 namespace glissade {
 
 std::optional<std::string> readTextFile(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) return std::nullopt;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  if (in.bad()) return std::nullopt;
-  return text;
+  // A read error part way (an I/O error, /proc/self/mem) throws from inside the stream buffer
+  // even without an exception mask: it is a file that cannot be read, like any other.
+  try {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return std::nullopt;
+    std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    if (in.bad()) return std::nullopt;
+    return text;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
 }
 
 YAML::Node loadYamlFile(const std::string& path, const std::string& what) {
@@ -26,6 +34,10 @@ YAML::Node loadYamlFile(const std::string& path, const std::string& what) {
   YAML::Node root;
   try {
     root = YAML::Load(*text);
+  } catch (const YAML::DeepRecursion& e) {  // its own message says "bad file"
+    throw InputError(path, "",
+                     "YAML nested less deeply (line " + std::to_string(e.mark.line + 1) + ", column " +
+                         std::to_string(e.mark.column + 1) + ": deeper than the parser's nesting limit)");
   } catch (const YAML::Exception& e) {
     throw InputError(path, "",
                      "valid YAML (line " + std::to_string(e.mark.line + 1) + ", column " +
@@ -48,8 +60,10 @@ std::string YamlReader::found(const YAML::Node& n) {
   std::string what;
   if (!n.IsDefined() || n.IsNull())
     what = "nothing";
-  else if (n.IsScalar())
+  else if (n.IsScalar() && n.Scalar().size() <= 80)
     what = "'" + n.Scalar() + "'";
+  else if (n.IsScalar())  // a message names the value, it does not repeat a megabyte of it
+    what = "a scalar of " + std::to_string(n.Scalar().size()) + " bytes starting '" + n.Scalar().substr(0, 40) + "'";
   else if (n.IsSequence())
     what = n.size() == 0 ? "an empty list" : "a list of " + std::to_string(n.size()) + " entries";
   else
@@ -97,6 +111,8 @@ double YamlReader::number(const YAML::Node& node, const std::string& key) const 
   double x = 0.0;
   if (!node.IsScalar() || !YAML::convert<double>::decode(node, x) || !std::isfinite(x))
     fail(key, "a finite number" + found(node));
+  if (!(std::abs(x) <= kMaxInputMagnitude))
+    fail(key, "a number of magnitude at most " + formatNumber(kMaxInputMagnitude) + " (got " + formatNumber(x) + ")");
   return x;
 }
 
@@ -134,7 +150,20 @@ bool YamlReader::boolean(const YAML::Node& node, const std::string& key) const {
 
 std::string YamlReader::string(const YAML::Node& node, const std::string& key) const {
   if (!node.IsScalar()) fail(key, "a string" + found(node));
+  if (node.Scalar().size() > kMaxStringBytes)
+    fail(key, "a string of at most " + std::to_string(kMaxStringBytes) + " bytes (got " + std::to_string(node.Scalar().size()) +
+                  ")");
   return node.Scalar();
+}
+
+std::string YamlReader::name(const YAML::Node& node, const std::string& key) const {
+  if (!node.IsScalar()) fail(key, "a name" + found(node));
+  const std::string& s = node.Scalar();
+  if (s.empty() || s.size() > kMaxNameBytes)
+    fail(key, "a name of 1 to " + std::to_string(kMaxNameBytes) + " bytes (got " + std::to_string(s.size()) + ")");
+  if (std::any_of(s.begin(), s.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; }))
+    fail(key, "a name without control characters");
+  return s;
 }
 
 Eigen::VectorXd YamlReader::numbers(const YAML::Node& node, const std::string& key, int n) const {

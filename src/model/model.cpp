@@ -1,5 +1,6 @@
 #include "glissade/model/model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <sstream>
@@ -134,6 +135,17 @@ Model Model::build(ModelSpec spec) {
   }
   m.totalMass_ = 0.0;
   for (const BodySpec& b : m.bodies_) m.totalMass_ += b.inertia.mass;
+  // Chain lengths from the base, parents first (depth-first order).
+  std::vector<double> chain(nb, 0.0);
+  for (int i = 1; i < nb; ++i) {
+    const int j = i - 1;
+    const double travel = m.bodies_[i].jointType == JointType::Prismatic
+                              ? std::max(std::abs(m.positionLower_[j]), std::abs(m.positionUpper_[j]))
+                              : 0.0;
+    chain[i] = chain[m.bodies_[i].parent] + m.bodies_[i].placement.p.norm() + (std::isfinite(travel) ? travel : 0.0);
+  }
+  m.reach_ = *std::max_element(chain.begin(), chain.end());
+  for (const ContactPoint& f : m.contacts_) m.reach_ = std::max(m.reach_, chain[f.body] + f.offset.norm());
   m.jointNames_.clear();
   for (int i = 1; i < nb; ++i) m.jointNames_.push_back(m.bodies_[i].jointName);
   return m;

@@ -48,6 +48,10 @@ UrdfModel loadUrdf(const YamlReader& yaml, const std::string& relative) {
 
 bool finite(const SE3& X) { return X.R.allFinite() && X.p.allFinite(); }
 
+/// An <origin xyz> within kMaxRobotLength of its frame, entry by entry.
+bool withinReach(const Vec3& xyz) { return (xyz.array().abs() <= kMaxRobotLength).all(); }
+const std::string kOriginLimit = "<origin xyz> entries of at most " + formatNumber(kMaxRobotLength) + " m";
+
 double smallestEigenvalue(const Mat3& I) {
   return Eigen::SelfAdjointEigenSolver<Mat3>(I, Eigen::EigenvaluesOnly).eigenvalues().minCoeff();
 }
@@ -62,17 +66,27 @@ Inertia linkInertia(const UrdfModel& u, const UrdfLink& link) {
   const std::string element = linkElement(link.name);
   if (!std::isfinite(in.mass) || !I.allFinite() || !finite(X)) u.fail(element, "an <inertial> with finite values");
   if (in.mass < 0.0) u.fail(element, "an <inertial> mass >= 0 (got " + formatNumber(in.mass) + " kg)");
+  if (in.mass > kMaxLinkMass)
+    u.fail(element, "an <inertial> mass of at most " + formatNumber(kMaxLinkMass) + " kg (got " + formatNumber(in.mass) + " kg)");
+  if (!(I.cwiseAbs().maxCoeff() <= kMaxLinkInertia))
+    u.fail(element, "<inertia> entries of at most " + formatNumber(kMaxLinkInertia) + " kg m^2 (got " +
+                        formatNumber(I.cwiseAbs().maxCoeff()) + ")");
+  if (!withinReach(in.origin.xyz)) u.fail(element, "an <inertial> with " + kOriginLimit);
   const double lambda = smallestEigenvalue(I);
   if (lambda < -1e-12 * I.norm())
     u.fail(element, "a positive semi-definite <inertia> (smallest eigenvalue " + formatNumber(lambda) + ")");
   return Inertia{in.mass, Vec3::Zero(), I}.transformed(X);
 }
 
-/// A moving body (a link and everything fixed to it) must be a proper rigid body.
-void checkBody(const UrdfModel& u, const BodySpec& b) {
+/// A moving body (a link and everything fixed to it) must be a proper rigid body, not so light
+/// against the whole robot (`totalMass`) that the mass matrix loses it to rounding.
+void checkBody(const UrdfModel& u, const BodySpec& b, double totalMass) {
   const std::string element = linkElement(b.name);
   const std::string what = " for the moving body made of this link and the links fixed to it";
   if (!(b.inertia.mass > 0.0)) u.fail(element, "a positive mass" + what + " (got " + formatNumber(b.inertia.mass) + " kg)");
+  if (!(b.inertia.mass >= kMinBodyMassRatio * totalMass))
+    u.fail(element, "a mass of at least " + formatNumber(kMinBodyMassRatio) + " of the robot's " + formatNumber(totalMass) + " kg" +
+                        what + " (got " + formatNumber(b.inertia.mass) + " kg)");
   const double lambda = smallestEigenvalue(b.inertia.inertiaCom);
   if (!(lambda > 1e-12 * b.inertia.inertiaCom.norm()))
     u.fail(element, "a positive definite rotational inertia" + what + " (smallest eigenvalue " + formatNumber(lambda) + ")");
@@ -81,6 +95,7 @@ void checkBody(const UrdfModel& u, const BodySpec& b) {
 SE3 jointOrigin(const UrdfModel& u, const UrdfJoint& j) {
   const SE3 X = j.origin.transform();
   if (!finite(X)) u.fail(jointElement(j.name), "an <origin> with finite values");
+  if (!withinReach(j.origin.xyz)) u.fail(jointElement(j.name), "an " + kOriginLimit);
   return X;
 }
 
@@ -195,7 +210,9 @@ class TreeBuilder {
       }
       for (auto c = children.rbegin(); c != children.rend(); ++c) stack.push_back(*c);  // visited in file order
     }
-    for (const BodySpec& b : tree_.bodies) checkBody(urdf_, b);
+    double totalMass = 0.0;
+    for (const BodySpec& b : tree_.bodies) totalMass += std::max(b.inertia.mass, 0.0);
+    for (const BodySpec& b : tree_.bodies) checkBody(urdf_, b, totalMass);
     return std::move(tree_);
   }
 
@@ -273,7 +290,7 @@ void contactPoints(const YamlReader& yaml, const UrdfModel& u, const Tree& tree,
     const YAML::Node entry = node[i];
     yaml.checkKeys(entry, key, {"name", "link", "radius", "offset"});
     ContactPoint f;
-    f.name = yaml.string(yaml.required(entry, key, "name"), joinKey(key, "name"));
+    f.name = yaml.name(yaml.required(entry, key, "name"), joinKey(key, "name"));
     if (std::any_of(out.begin(), out.end(), [&](const ContactPoint& o) { return o.name == f.name; }))
       yaml.fail(joinKey(key, "name"), "a unique contact point name ('" + f.name + "' is used twice)");
     const std::string link = yaml.string(yaml.required(entry, key, "link"), joinKey(key, "link"));
@@ -284,6 +301,10 @@ void contactPoints(const YamlReader& yaml, const UrdfModel& u, const Tree& tree,
     if (!(f.radius >= 0.0)) yaml.fail(joinKey(key, "radius"), "a radius >= 0 [m] (got " + formatNumber(f.radius) + ")");
     const YAML::Node offset = entry["offset"];
     const Vec3 local = offset.IsDefined() ? Vec3(yaml.numbers(offset, joinKey(key, "offset"), 3)) : Vec3::Zero();
+    for (int i = 0; i < 3; ++i)
+      if (!(std::abs(local[i]) <= kMaxRobotLength))
+        yaml.fail(indexKey(joinKey(key, "offset"), i),
+                  "at most " + formatNumber(kMaxRobotLength) + " m (got " + formatNumber(local[i]) + ")");
     f.body = frame->second.body;
     f.offset = frame->second.inBody.apply(local);
     out.push_back(std::move(f));
@@ -315,6 +336,10 @@ Eigen::VectorXd nominal(const YamlReader& yaml, const UrdfModel& u, const Tree& 
   const int nu = static_cast<int>(joints.size());
   Eigen::VectorXd q(7 + nu);
   q.head<3>() = yaml.numbers(yaml.required(node, key, "base_position"), joinKey(key, "base_position"), 3);
+  for (int i = 0; i < 3; ++i)
+    if (!(std::abs(q[i]) <= kMaxRobotLength))
+      yaml.fail(indexKey(joinKey(key, "base_position"), i),
+                "at most " + formatNumber(kMaxRobotLength) + " m (got " + formatNumber(q[i]) + ")");
   const YAML::Node orientation = node["base_orientation"];
   if (orientation.IsDefined()) {
     const std::string k = joinKey(key, "base_orientation");
@@ -354,13 +379,19 @@ Model loadRobot(const std::string& yamlPath) {
   yaml.checkKeys(root, "",
                  {"name", "urdf", "base", "feet", "contacts", "nominal", "effort_limit", "velocity_limit", "locked_joints"});
   ModelSpec spec;
-  spec.name = yaml.string(yaml.required(root, "", "name"), "name");
+  spec.name = yaml.name(yaml.required(root, "", "name"), "name");
   const UrdfModel u = loadUrdf(yaml, yaml.string(yaml.required(root, "", "urdf"), "urdf"));
   const int base = baseLink(yaml, u, yaml.string(yaml.required(root, "", "base"), "base"));
   spec.locked = lockedJoints(yaml, u, root["locked_joints"]);
 
   Tree tree = TreeBuilder(u, spec.locked).build(base);
   const std::vector<std::string> joints = jointNames(tree);
+  if (joints.empty()) {  // nothing to control: every joint fixed, or locked
+    if (!spec.locked.empty())
+      yaml.fail("locked_joints", "at least one moving joint left unlocked (all " + std::to_string(spec.locked.size()) +
+                                     " moving joints of the URDF are locked)");
+    u.fail("", "at least one revolute, continuous or prismatic joint (every joint is fixed: the robot has nothing to move)");
+  }
   if (!root["feet"] && !root["contacts"]) yaml.fail("feet", "a list of contact points (feet and/or contacts)");
   if (root["feet"]) contactPoints(yaml, u, tree, root["feet"], "feet", spec.contacts);
   if (root["contacts"]) contactPoints(yaml, u, tree, root["contacts"], "contacts", spec.contacts);
@@ -371,11 +402,24 @@ Model loadRobot(const std::string& yamlPath) {
   spec.positionLower = toVector(tree.lower);
   spec.positionUpper = toVector(tree.upper);
   spec.bodies = std::move(tree.bodies);
+  const std::size_t feet = root["feet"] ? root["feet"].size() : 0;
+  std::optional<Model> model;
   try {
-    return Model::build(std::move(spec));
+    model = Model::build(std::move(spec));
   } catch (const std::invalid_argument& e) {
     throw InputError(yamlPath, "", std::string("a valid model (") + e.what() + ")");
   }
+  // Contact radii against the robot's size (its reach, at least its standing height).
+  const double size = std::max(model->reach(), model->qNominal()[2]), limit = kMaxContactRadiusInRobotSizes * size;
+  for (int c = 0; c < model->ncontacts(); ++c)
+    if (!(model->contact(c).radius <= limit)) {
+      const std::size_t i = static_cast<std::size_t>(c);
+      const std::string key = i < feet ? indexKey("feet", i) : indexKey("contacts", i - feet);
+      yaml.fail(joinKey(key, "radius"), "a radius of at most " + formatNumber(limit) + " m (" +
+                                            formatNumber(kMaxContactRadiusInRobotSizes) + " times the robot's size " +
+                                            formatNumber(size) + " m; got " + formatNumber(model->contact(c).radius) + ")");
+    }
+  return std::move(*model);
 }
 
 }  // namespace glissade

@@ -10,7 +10,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "glissade/io/atomic_file.hpp"
 #include "glissade/io/input_error.hpp"
 #include "glissade/io/optimization.hpp"
 #include "glissade/io/plan_io.hpp"
@@ -357,9 +356,8 @@ std::string mpcSummaryToJson(const Scenario& scenario, const MpcReport& r) {
   return j.dump(2) + "\n";
 }
 
-void writeMpcOutputs(const std::string& directory, const Scenario& scenario, const MpcReport& r) {
+ResultFiles mpcResultFiles(const std::string& directory, const Scenario& scenario, const MpcReport& r) {
   const Model& model = *scenario.model;
-  const std::filesystem::path dir(directory);
   const std::string robot = std::filesystem::absolute(scenario.robotFile).lexically_normal().string();
   json j = json::parse(planToJson(model, r.executed, {scenario.name, robot}));
   json time = json::array(), ms = json::array(), cost = json::array(), status = json::array(), adopted = json::array(),
@@ -392,9 +390,11 @@ void writeMpcOutputs(const std::string& directory, const Scenario& scenario, con
               {"base_force", force},
               {"deviation", deviation},
               {"planned_contact_forces", planned}};
-  writeOutputFile((dir / "mpc.json").string(), j.dump(1) + "\n");
-  writeOutputFile((dir / "plan.json").string(), planToJson(model, r.initialPlan, {scenario.name, robot}));
-  writeOutputFile((dir / "summary.json").string(), mpcSummaryToJson(scenario, r));
+  ResultFiles files(directory);
+  files.set("mpc.json", j.dump(1) + "\n");
+  files.set("plan.json", planToJson(model, r.initialPlan, {scenario.name, robot}));
+  files.set("summary.json", mpcSummaryToJson(scenario, r));
+  return files;
 }
 
 }  // namespace glissade

@@ -35,14 +35,23 @@ namespace {
 using json = nlohmann::json;
 namespace fs = std::filesystem;
 
-/// A JSON file of the result directory; nothing when an optional one is absent.
-std::optional<json> readJson(const fs::path& path, bool required) {
-  const std::string file = path.string();
-  if (!fs::exists(path)) {
+/// The "format" string of a JSON object ("" when it has none, or it is not a string).
+std::string formatOf(const json& j) {
+  const auto it = j.is_object() ? j.find("format") : j.end();
+  return it != j.end() && it->is_string() ? it->get<std::string>() : std::string();
+}
+
+/// The files the page shows (report/report.hpp).
+const std::vector<std::string> kInputs = {"plan.json", "summary.json", "trajectory.json", "mpc.json"};
+
+/// A JSON file of the result; nothing when an optional one is absent.
+std::optional<json> readJson(const ResultFiles& files, const std::string& name, bool required) {
+  const std::string* text = files.find(name);
+  if (!text) {
     if (!required) return std::nullopt;
-    throw InputError(file, "", "a file (it is missing: glissade optimize writes it)");
+    throw InputError(files.path(name), "", "a file (it is missing: glissade optimize writes it)");
   }
-  return readJsonFile(file, "file");
+  return parseJson(files.path(name), *text);
 }
 
 /// Checked access to one file's JSON: every failure is an InputError naming the file and the key.
@@ -167,7 +176,7 @@ json pageTrajectory(const Reader& r, const json& j, const RobotSize& size) {
 json pagePlan(const std::string& file, const json& j, RobotSize& size) {
   const Reader r(file);
   if (!j.is_object()) r.fail("", "a glissade plan (a JSON object)");
-  if (j.value("format", "") != "glissade-plan-2") r.fail("format", "a glissade plan (format glissade-plan-2)");
+  if (formatOf(j) != "glissade-plan-2") r.fail("format", "a glissade plan (format glissade-plan-2)");
   json robot = pageRobot(r, j, size);
   json out = pageTrajectory(r, j, size);
   const std::size_t N = out["knots"].get<std::size_t>();
@@ -195,7 +204,7 @@ json pagePlan(const std::string& file, const json& j, RobotSize& size) {
 json pageExecuted(const std::string& file, const json& j, const RobotSize& size, const std::string& name) {
   const Reader r(file);
   if (!j.is_object()) r.fail("", "a trajectory in the plan.json layout (a JSON object)");
-  if (j.value("format", "") != "glissade-plan-2") r.fail("format", "a trajectory in the plan.json layout (format glissade-plan-2)");
+  if (formatOf(j) != "glissade-plan-2") r.fail("format", "a trajectory in the plan.json layout (format glissade-plan-2)");
   const json& robot = r.member(j, "robot", "the robot description");
   const auto sameCount = [&](const char* key, std::size_t count) {
     const std::string k = std::string("robot.") + key;
@@ -253,25 +262,20 @@ void roundNumbers(json& j) {
 
 }  // namespace
 
-std::string reportHtml(const std::string& directory) {
-  const fs::path dir(directory);
-  if (!fs::is_directory(dir)) throw InputError(directory, "", "a result directory (of glissade optimize)");
+std::string reportHtml(const ResultFiles& files) {
   json data;
   data["format"] = "glissade-report-data-2";
   RobotSize size;
-  const fs::path planFile = dir / "plan.json";
-  data["plan"] = pagePlan(planFile.string(), *readJson(planFile, true), size);
-  const fs::path summaryFile = dir / "summary.json";
-  const std::optional<json> summary = readJson(summaryFile, false);
+  data["plan"] = pagePlan(files.path("plan.json"), *readJson(files, "plan.json", true), size);
+  const std::optional<json> summary = readJson(files, "summary.json", false);
   // An MPC summary (glissade mpc) has no optimization header or cost history to show.
-  const bool optimizationSummary = summary && summary->value("format", "") != "glissade-mpc-summary-1";
-  data["summary"] = optimizationSummary ? pageSummary(summaryFile.string(), *summary) : json(nullptr);
+  const bool optimizationSummary =
+      summary && formatOf(*summary) != "glissade-mpc-summary-1";
+  data["summary"] = optimizationSummary ? pageSummary(files.path("summary.json"), *summary) : json(nullptr);
   data["executed"] = json::array();
-  for (const auto& [name, label] : {std::pair{"trajectory.json", "tracking"}, std::pair{"mpc.json", "MPC"}}) {
-    const fs::path file = dir / name;
-    if (const std::optional<json> executed = readJson(file, false))
-      data["executed"].push_back(pageExecuted(file.string(), *executed, size, label));
-  }
+  for (const auto& [name, label] : {std::pair{"trajectory.json", "tracking"}, std::pair{"mpc.json", "MPC"}})
+    if (const std::optional<json> executed = readJson(files, name, false))
+      data["executed"].push_back(pageExecuted(files.path(name), *executed, size, label));
   roundNumbers(data);
 
   // Inside <script type="application/json"> nothing may read as a tag: '<' only occurs in strings,
@@ -287,6 +291,11 @@ std::string reportHtml(const std::string& directory) {
   html.reserve(page.size() + escaped.size());
   html.append(page.substr(0, at)).append(escaped).append(page.substr(at + report_page::kDataPlaceholder.size()));
   return html;
+}
+
+std::string reportHtml(const std::string& directory) {
+  if (!fs::is_directory(directory)) throw InputError(directory, "", "a result directory (of glissade optimize)");
+  return reportHtml(readResultFiles(directory, kInputs));
 }
 
 std::string writeReport(const std::string& directory, const std::string& file) {

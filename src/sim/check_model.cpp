@@ -13,8 +13,6 @@
 #include "glissade/dynamics/crba.hpp"
 #include "glissade/dynamics/kinematics.hpp"
 #include "glissade/dynamics/rnea.hpp"
-#include "glissade/io/atomic_file.hpp"
-#include "glissade/io/input_error.hpp"
 #include "glissade/model/data.hpp"
 #include "glissade/model/state.hpp"
 #include "glissade/sim/mjcf.hpp"
@@ -184,14 +182,6 @@ std::string toJson(const CheckModelReport& report) {
                             {"relative_error", "max|A-B| / max(max|B|, 1), B = MuJoCo"},
                             {"quantities", quantities}};
   return j.dump(2) + "\n";
-}
-
-void writeJson(const CheckModelReport& report, const std::string& path) {
-  try {
-    writeFileAtomically(path, toJson(report));
-  } catch (const std::runtime_error& e) {
-    throw InputError(path, "", std::string("a writable file path (") + e.what() + ")");
-  }
 }
 
 }  // namespace glissade

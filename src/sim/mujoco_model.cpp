@@ -1,6 +1,7 @@
 #include "glissade/sim/mujoco_model.hpp"
 
 #include <cstring>
+#include <mutex>
 
 #include <mujoco/mujoco.h>
 
@@ -29,6 +30,15 @@ class SingleFileVfs {
   std::unique_ptr<mjVFS> vfs_;
 };
 
+// MuJoCo's default warning handler prints the warning and appends it to MUJOCO_LOG.TXT in the
+// working directory. glissade detects the same trouble itself (a plant whose state is no longer
+// finite stops the run, which says so), so the handler is replaced, once, by one that drops it:
+// no file appears where the user runs the command.
+void dropMujocoWarnings() {
+  static std::once_flag once;
+  std::call_once(once, [] { mju_user_warning = [](const char*) {}; });
+}
+
 }  // namespace
 
 std::string mujocoVersion() { return mj_versionString(); }
@@ -43,6 +53,7 @@ MujocoModel& MujocoModel::operator=(MujocoModel&&) noexcept = default;
 MujocoModel::~MujocoModel() = default;
 
 MujocoModel MujocoModel::fromXml(const std::string& xml, const std::string& name) {
+  dropMujocoWarnings();
   const SingleFileVfs vfs(name, xml);
   char error[1024] = "";
   std::unique_ptr<mjModel, ModelDeleter> model(mj_loadXML(name.c_str(), vfs.get(), error, sizeof error));

@@ -10,7 +10,6 @@
 #include <nlohmann/json.hpp>
 
 #include "glissade/dynamics/kinematics.hpp"
-#include "glissade/io/atomic_file.hpp"
 #include "glissade/io/input_error.hpp"
 #include "glissade/model/data.hpp"
 #include "glissade/model/state.hpp"
@@ -445,11 +444,12 @@ std::string trackingToJson(const Model& model, const TrackingReport& r, const Tr
   return j.dump(2) + "\n";
 }
 
-void writeTrackingOutputs(const std::string& directory, const Model& model, const TrackingReport& report,
-                          const TrackingSource& source) {
-  const std::filesystem::path dir(directory);
-  writeOutputFile((dir / "trajectory.json").string(), planToJson(model, report.executed, source.plan));
-  writeOutputFile((dir / "tracking.json").string(), trackingToJson(model, report, source));
+ResultFiles trackingResultFiles(const std::string& directory, const Model& model, const TrackingReport& report,
+                                const TrackingSource& source) {
+  ResultFiles files(directory);
+  files.set("trajectory.json", planToJson(model, report.executed, source.plan));
+  files.set("tracking.json", trackingToJson(model, report, source));
+  return files;
 }
 
 }  // namespace glissade

@@ -1,13 +1,20 @@
 #include "glissade/solver/thread_pool.hpp"
 
 #include <stdexcept>
+#include <system_error>
 
 namespace glissade {
 
 ThreadPool::ThreadPool(int threads) {
   if (threads < 1) throw std::invalid_argument("ThreadPool: threads must be >= 1");
   workers_.reserve(static_cast<std::size_t>(threads - 1));
-  for (int t = 1; t < threads; ++t) workers_.emplace_back([this, t] { workerLoop(t); });
+  for (int t = 1; t < threads; ++t) {
+    try {
+      workers_.emplace_back([this, t] { workerLoop(t); });
+    } catch (const std::system_error&) {  // no more threads on this system: run with those started
+      break;
+    }
+  }
 }
 
 ThreadPool::~ThreadPool() {

@@ -57,6 +57,13 @@ TEST(JsonReader, InvalidJsonAndUnreadableFilesNameTheFile) {
   }
 }
 
+TEST(JsonReader, NumbersPastTheLargestDoubleAreRefusedWithTheirLine) {
+  expectRefused("[1,\n2,\n-1e400]", "valid JSON with finite numbers");
+  expectRefused("[1,\n2,\n-1e400]", "line 3");
+  expectRefused("{\"a\": \"1e999 in a string\",\n \"b\": 1e999}", "line 2");
+  EXPECT_EQ(parseJson("in.json", "[\"1e400\", 1e300]")[1], 1e300);
+}
+
 TEST(JsonReader, ADeeplyNestedPlanFileIsBadInput) {
   const fs::path file = fs::temp_directory_path() / "glissade_json_reader_test_plan.json";
   std::ofstream(file) << "{\"format\": \"glissade-plan-2\", \"q\": " << nested(100000) << "}";

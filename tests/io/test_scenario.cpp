@@ -2,6 +2,7 @@
 // expectation; overrides; plan and summary JSON round trips.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -187,7 +188,7 @@ TEST(Sweep, AxesKeepBracketedValuesTogether) {
 // get directories of their own ("~k"), and every run writes its outputs there.
 TEST(Sweep, CollidingAndLongLabelsGetDirectoriesOfTheirOwn) {
   const std::string f = writeScenario("sweep_labels", "horizon: 0.03\ncosts:\n  input: 1e-3\nsolver: {max_iterations: 1}\n");
-  const std::string longName(300, 'x');
+  const std::string longName(200, 'x');  // past kMaxLabelBytes, within a name's kMaxNameBytes
   const fs::path dir = fs::temp_directory_path() / "glissade_scenario_test" / "sweep_labels_out";
   fs::remove_all(dir);
   const std::vector<SweepRow> rows = runSweep(f, {parseSweepAxis("name=a/b,a_b," + longName + ",a~b")}, dir.string(), SweepOptions{2, 1});
@@ -204,17 +205,24 @@ TEST(Sweep, CollidingAndLongLabelsGetDirectoriesOfTheirOwn) {
   }
 }
 
-// A run that diverges writes nothing: its row says why, and the other runs go on.
-TEST(Sweep, ADivergedRunWritesNothingAndSaysWhy) {
-  const std::string f = writeScenario("sweep_diverged", "horizon: 0.03\ncosts: {input: 1e-3}\nsolver: {max_iterations: 1}\n");
+// A run that diverges: its row says why, and the other runs go on; by default nothing is written
+// (the sweep failed), with writeFailed the runs that succeeded and the table. (The ground 10 m
+// above the robot: valid input whose first rollout diverges.)
+TEST(Sweep, ADivergedRunFailsTheSweepAndWritesOnlyWhenAsked) {
+  const std::string f = writeScenario("sweep_diverged", "horizon: 0.1\ncosts: {input: 1e-3}\nsolver: {max_iterations: 1}\n");
   const fs::path dir = fs::temp_directory_path() / "glissade_scenario_test" / "sweep_diverged_out";
   fs::remove_all(dir);
-  const std::vector<SweepRow> rows = runSweep(f, {parseSweepAxis("contact.c1=1e308,8")}, dir.string(), SweepOptions{1, 1});
+  const std::vector<SweepRow> rows = runSweep(f, {parseSweepAxis("contact.ground_height=10,0")}, dir.string(), SweepOptions{1, 1});
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows[0].failure, "solver: failed (initial rollout)");
-  EXPECT_FALSE(fs::exists(dir / rows[0].label));
   EXPECT_TRUE(rows[1].failure.empty()) << rows[1].failure;
-  EXPECT_TRUE(fs::exists(dir / rows[1].label / "plan.json"));
+  EXPECT_TRUE(fs::is_empty(dir)) << "a failed sweep leaves its directory as it was";
+  SweepOptions keep{1, 1};
+  keep.writeFailed = true;
+  const std::vector<SweepRow> again = runSweep(f, {parseSweepAxis("contact.ground_height=10,0")}, dir.string(), keep);
+  EXPECT_FALSE(fs::exists(dir / again[0].label));
+  EXPECT_TRUE(fs::exists(dir / again[1].label / "plan.json"));
+  EXPECT_TRUE(fs::exists(dir / "sweep.csv"));
 }
 
 TEST(Sweep, OutputMustBeADirectory) {
@@ -231,21 +239,53 @@ TEST(Sweep, OutputMustBeADirectory) {
   }
 }
 
-// A run whose outputs cannot be written is reported in its row, naming its directory; the sweep
-// goes on with the others.
-TEST(Sweep, ARunThatCannotWriteFailsAloneAndTheSweepGoesOn) {
-  const std::string f = writeScenario("sweep_blocked", "horizon: 0.03\ncosts: {input: 1e-3}\nsolver: {max_iterations: 1}\n");
-  const fs::path dir = fs::temp_directory_path() / "glissade_scenario_test" / "sweep_blocked_out";
+// Bad input in any run, or more runs than kMaxSweepRuns, ends the sweep before anything runs.
+TEST(Sweep, BadInputInAnyRunEndsTheSweepBeforeItStarts) {
+  const std::string f = writeScenario("sweep_bad", "horizon: 0.03\ncosts: {input: 1e-3}\nsolver: {max_iterations: 1}\n");
+  const fs::path dir = fs::temp_directory_path() / "glissade_scenario_test" / "sweep_bad_out";
   fs::remove_all(dir);
-  fs::create_directories(dir);
+  try {
+    runSweep(f, {parseSweepAxis("mu=0.5,-1")}, dir.string(), SweepOptions{});
+    FAIL() << "no error for mu=-1";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "mu") << e.what();
+    EXPECT_NE(std::string(e.what()).find("(in run mu=-1)"), std::string::npos) << e.what();
+  }
+  std::string many;
+  for (int k = 0; k < 101; ++k) many += (k ? "," : "") + std::to_string(0.1 + 0.001 * k);
+  try {
+    runSweep(f, {parseSweepAxis("mu=" + many), parseSweepAxis("contact.c2=" + many)}, dir.string(), SweepOptions{});
+    FAIL() << "no error for 10201 runs";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "--set") << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir));
+}
+
+// A sweep replaces the entries of an earlier one with the same names together: the run
+// directories and the table; other entries stay, and no staging folder is left.
+TEST(Sweep, TheRunsAndTheTableReplaceTheEarlierOnesTogether) {
+  const std::string f = writeScenario("sweep_again", "horizon: 0.03\ncosts: {input: 1e-3}\nsolver: {max_iterations: 1}\n");
+  const fs::path dir = fs::temp_directory_path() / "glissade_scenario_test" / "sweep_again_out";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "mu=0.6");
   std::ofstream(dir / "mu=0.5") << "a file where the run's directory goes";
+  std::ofstream(dir / "mu=0.6" / "plan.json") << "an earlier run";
+  std::ofstream(dir / "sweep.csv") << "an earlier table";
+  std::ofstream(dir / "notes.txt") << "the user's own file";
   const std::vector<SweepRow> rows = runSweep(f, {parseSweepAxis("mu=0.5,0.6")}, dir.string(), SweepOptions{2, 1});
   ASSERT_EQ(rows.size(), 2u);
-  EXPECT_FALSE(rows[0].error.empty() && rows[0].failure.empty()) << "the blocked run reported success";
-  EXPECT_NE((rows[0].error + rows[0].failure).find("mu=0.5"), std::string::npos) << rows[0].error << rows[0].failure;
-  EXPECT_TRUE(rows[1].error.empty() && rows[1].failure.empty()) << rows[1].error << rows[1].failure;
-  EXPECT_TRUE(fs::exists(dir / "mu=0.6" / "plan.json"));
-  EXPECT_NE(sweepJson(rows).find("mu=0.5"), std::string::npos);
+  for (const SweepRow& r : rows) EXPECT_TRUE(r.error.empty() && r.failure.empty()) << r.error << r.failure;
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"mu=0.5", "mu=0.6", "notes.txt", "sweep.csv", "sweep.json"}));
+  EXPECT_TRUE(fs::exists(dir / "mu=0.5" / "plan.json"));
+  EXPECT_TRUE(fs::exists(dir / "mu=0.6" / "summary.json"));
+  std::ifstream table(dir / "sweep.csv");
+  std::string header;
+  std::getline(table, header);
+  EXPECT_EQ(header.rfind("mu,status", 0), 0u) << header;
 }
 
 // A short optimization through the whole pipeline: the plan file reads back as written (with the
@@ -255,7 +295,7 @@ TEST(Optimization, PlanAndSummaryRoundTrip) {
   const Scenario s = loadScenario(f, {{"contact.friction", "coulomb"}, {"contact.c2", "25"}, {"contact.drift_compensation", "false"}});
   const OptimizationOutcome o = optimizeScenario(s);
   const fs::path dir = fs::temp_directory_path() / "glissade_scenario_test" / "short_out";
-  writeOptimizationOutputs(dir.string(), s, o);
+  commitResultFiles(optimizationResultFiles(dir.string(), s, o));
   const LoadedPlan back = readPlanJson((dir / "plan.json").string());
   ASSERT_EQ(back.plan.knots(), s.knots);
   for (int n = 0; n <= s.knots; ++n) EXPECT_LT((back.plan.q[n] - o.plan.q[n]).cwiseAbs().maxCoeff(), 1e-12);

@@ -5,7 +5,10 @@
 #include <fstream>
 #include <ostream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -203,6 +206,99 @@ TEST(UrdfReader, LongChainsAndDeepNesting) {
   } catch (const InputError& e) {
     EXPECT_NE(e.expected().find("nested at most 256 deep"), std::string::npos) << e.what();
   }
+}
+
+// Robots that parse but are absurd (robot_loader.hpp limits), made from models/hopper: one edit
+// of its URDF or of its robot YAML each.
+struct AbsurdRobot {
+  const char* name;
+  std::vector<std::pair<std::string, std::string>> urdf;  ///< replacements in hopper.urdf
+  std::vector<std::pair<std::string, std::string>> yaml;  ///< replacements in hopper.yaml
+  bool inUrdf;           ///< the error names the URDF (else the robot YAML)
+  const char* key;       ///< InputError::key()
+  const char* expected;  ///< part of InputError::expected()
+};
+
+std::ostream& operator<<(std::ostream& os, const AbsurdRobot& r) { return os << r.name; }
+
+std::string readSource(const std::string& rel) {
+  std::ifstream in(std::string(GLISSADE_SOURCE_DIR) + "/" + rel);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string replaced(std::string text, const std::vector<std::pair<std::string, std::string>>& edits) {
+  for (const auto& [from, to] : edits) {
+    const std::size_t at = text.find(from);
+    if (at == std::string::npos) throw std::runtime_error("not in the hopper files: " + from);
+    text.replace(at, from.size(), to);
+  }
+  return text;
+}
+
+class AbsurdHopper : public ::testing::TestWithParam<AbsurdRobot> {};
+
+TEST_P(AbsurdHopper, IsRefusedNamingFileAndKey) {
+  const AbsurdRobot& c = GetParam();
+  const std::string dir = ::testing::TempDir(), urdf = dir + c.name + ".urdf", yaml = dir + c.name + ".yaml";
+  std::ofstream(urdf) << replaced(readSource("models/hopper/hopper.urdf"), c.urdf);
+  std::ofstream(yaml) << replaced(replaced(readSource("models/hopper/hopper.yaml"), {{"urdf: hopper.urdf", "urdf: " + urdf}}), c.yaml);
+  try {
+    loadRobot(yaml);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), c.inUrdf ? urdf : yaml) << e.what();
+    EXPECT_EQ(e.key(), c.key) << e.what();
+    EXPECT_NE(e.expected().find(c.expected), std::string::npos) << e.what();
+  }
+}
+
+// clang-format off
+const AbsurdRobot kAbsurdRobots[] = {
+  {"every_joint_locked", {}, {{"joints: {HAA: 0.0, HFE: 0.5, KFE: -1.0}", "joints: {}\nlocked_joints: {HAA: 0, HFE: 0.5, KFE: -1}"}},
+   false, "locked_joints", "at least one moving joint left unlocked (all 3 moving joints of the URDF are locked)"},
+  {"every_joint_fixed", {{"name=\"HAA\" type=\"revolute\"", "name=\"HAA\" type=\"fixed\""},
+                         {"name=\"HFE\" type=\"revolute\"", "name=\"HFE\" type=\"fixed\""},
+                         {"name=\"KFE\" type=\"revolute\"", "name=\"KFE\" type=\"fixed\""}},
+   {{"joints: {HAA: 0.0, HFE: 0.5, KFE: -1.0}", "joints: {}"}}, true, "", "at least one revolute, continuous or prismatic joint"},
+  {"foot_radius_1e300", {}, {{"radius: 0.02", "radius: 1e300"}}, false, "feet[0].radius", "magnitude at most 1e+15"},
+  {"foot_radius_100m", {}, {{"radius: 0.02", "radius: 100"}}, false, "feet[0].radius",
+   "a radius of at most 4.8 m (10 times the robot's size 0.48 m; got 100)"},
+  {"knee_radius_100m", {}, {{"velocity_limit: 20", "velocity_limit: 20\ncontacts: [{name: knee, link: shank, radius: 100}]"}},
+   false, "contacts[0].radius", "a radius of at most"},
+  {"foot_offset_1e3", {}, {{"radius: 0.02}", "radius: 0.02, offset: [0, 0, -1000]}"}}, false, "feet[0].offset[2]", "at most 100 m"},
+  {"nominal_base_far", {}, {{"base_position: [0, 0, 0.451033024756]", "base_position: [0, 0, 1e4]"}}, false,
+   "nominal.base_position[2]", "at most 100 m"},
+  {"name_too_long", {}, {{"name: hopper", "name: " + std::string(300, 'h')}}, false, "name", "a name of 1 to 256 bytes"},
+  {"foot_name_control_character", {}, {{"name: foot", "name: \"fo\\tot\""}}, false, "feet[0].name", "without control characters"},
+  {"link_mass_1e308", {{"<mass value=\"0.4\"/>", "<mass value=\"1e308\"/>"}}, {}, true, "link 'thigh'",
+   "an <inertial> mass of at most 1e+06 kg"},
+  {"inertia_1e308", {{"ixx=\"0.00137333\"", "ixx=\"1e308\""}}, {}, true, "link 'thigh'", "<inertia> entries of at most 1e+10"},
+  {"joint_origin_far", {{"<origin xyz=\"0 0 -0.2\" rpy=\"0 0 0\"/>\n    <axis", "<origin xyz=\"0 0 -1e308\" rpy=\"0 0 0\"/>\n    <axis"}},
+   {}, true, "joint 'KFE'", "<origin xyz> entries of at most 100 m"},
+  {"inertial_origin_far", {{"<origin xyz=\"0 0 -0.08\"", "<origin xyz=\"1e300 0 -0.08\""}}, {}, true, "link 'thigh'",
+   "an <inertial> with <origin xyz> entries of at most 100 m"},
+  {"body_mass_negligible", {{"<mass value=\"0.15\"/>", "<mass value=\"1e-300\"/>"}}, {}, true, "link 'shank'",
+   "a mass of at least 1e-09 of the robot's"},
+};
+// clang-format on
+
+INSTANTIATE_TEST_SUITE_P(Limits, AbsurdHopper, ::testing::ValuesIn(kAbsurdRobots),
+                         [](const ::testing::TestParamInfo<AbsurdRobot>& info) { return std::string(info.param.name); });
+
+// The reach is the longest chain of placements, prismatic travel and contact offsets: 1 m down
+// to the slider, up to 0.5 m of travel, a contact 0.5 m off the slider's origin.
+TEST(RobotReach, AddsPlacementsTravelAndOffsets) {
+  const std::string dir = ::testing::TempDir(), urdf = dir + "reach.urdf", yaml = dir + "reach.yaml";
+  std::ofstream(urdf) << "<robot name=\"reach\">" << link("base") << link("arm")
+                      << "<joint name=\"j\" type=\"prismatic\"><parent link=\"base\"/><child link=\"arm\"/>"
+                      << "<origin xyz=\"0 0 -1\"/><axis xyz=\"0 0 1\"/><limit lower=\"0\" upper=\"0.5\"/></joint></robot>";
+  std::ofstream(yaml) << "name: reach\nurdf: " << urdf << "\nbase: base\n"
+                      << "feet: [{name: tip, link: arm, radius: 0.01, offset: [0.3, 0.4, 0]}]\n"
+                      << "nominal: {base_position: [0, 0, 1.5], joints: {j: 0.0}}\neffort_limit: 1\nvelocity_limit: 1\n";
+  EXPECT_NEAR(loadRobot(yaml).reach(), 2.0, 1e-12);
+  EXPECT_NEAR(loadRobot(std::string(GLISSADE_SOURCE_DIR) + "/models/hopper/hopper.yaml").reach(), 0.48, 1e-12);
 }
 
 TEST(BadRobotInputFile, DirectoryIsNotAReadableFile) {

@@ -5,6 +5,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -108,6 +110,35 @@ TEST_F(MpcCli, ShortInternalRunWritesItsFilesAndTheReport) {
   EXPECT_EQ(p["knots"], 50);
   EXPECT_TRUE(fs::is_regular_file(out / "report.html"));
   EXPECT_NE(run.output.find("report: "), std::string::npos) << run.output;
+}
+
+// A push of 100 times the robot's weight (the largest a scenario may give) throws it over: exit 1
+// with the reason in one line (also with --quiet) and nothing written; with --write-failed the
+// outputs up to the fall, finite.
+TEST_F(MpcCli, AFallSaysSoInOneLineAndWritesOnlyWhenAsked) {
+  const std::vector<std::string> args = {"mpc", kScenario, "--set", "mpc.disturbances=[{force: [0, 29000, 0], start: 0.05, duration: 0.1}]",
+                                         "--duration", "0.3", "--threads", "1", "--quiet", "--out"};
+  std::vector<std::string> quiet = args;
+  quiet.push_back((dir_ / "thrown_quiet").string());
+  const CommandRun nothing = runGlissade(quiet);
+  EXPECT_EQ(nothing.exitCode, 1) << nothing.output;
+  EXPECT_NE(nothing.output.find("error: " + kScenario + ": the robot fell at "), std::string::npos) << nothing.output;
+  EXPECT_NE(nothing.output.find("nothing written to"), std::string::npos) << nothing.output;
+  EXPECT_FALSE(fs::exists(dir_ / "thrown_quiet"));
+
+  const fs::path out = dir_ / "thrown";
+  std::vector<std::string> written = args;
+  written.insert(written.end(), {out.string(), "--write-failed"});
+  const CommandRun run = runGlissade(written);
+  EXPECT_EQ(run.exitCode, 1) << run.output;
+  EXPECT_NE(run.output.find("; wrote " + out.string()), std::string::npos) << run.output;
+  EXPECT_FALSE(fs::exists(fs::current_path() / "MUJOCO_LOG.TXT"));
+  const json s = readJson(out / "summary.json");
+  EXPECT_TRUE(s["fell"].get<bool>());
+  const json m = readJson(out / "mpc.json");
+  for (const json& q : m["q"])
+    for (const json& x : q) EXPECT_TRUE(x.is_number()) << x;
+  EXPECT_TRUE(fs::is_regular_file(out / "report.html"));
 }
 
 }  // namespace

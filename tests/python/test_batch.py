@@ -83,7 +83,7 @@ def test_execute_run_is_one_entry_in_this_process():
     assert entry["key"] == "k" and entry["attrs"]["status"] == "ok" and entry["attrs"]["label"] == run.label == "horizon=0.2"
     outcome = reference(run)
     assert glissade.outcome_failure(outcome) == ""
-    diverged = reference(batch.Run.of(GAIT, {"horizon": 0.2, "contact.c1": 1e308}, max_iterations=2))
+    diverged = reference(batch.Run.of(GAIT, {"horizon": 0.2, "contact.ground_height": 10}, max_iterations=2))
     assert glissade.outcome_failure(diverged) == "solver: failed (initial rollout)"
     assert np.array_equal(entry["groups"]["plan"]["q"], outcome.plan.q)
     assert entry["groups"]["plan"]["time"][-1] == pytest.approx(0.2)
@@ -103,7 +103,7 @@ def test_bad_input_raises_naming_file_and_key_before_anything_runs(tmp_path):
 def test_local_cluster_stores_failures_with_their_reason(tmp_path):
     path = tmp_path / "d.zarr"
     runs = [batch.Run.of(GAIT, {"horizon": 0.3}, max_iterations=3),
-            batch.Run.of(GAIT, {"horizon": 0.3, "contact.c1": 1e308}, max_iterations=3),
+            batch.Run.of(GAIT, {"horizon": 0.3, "contact.ground_height": 10}, max_iterations=3),
             batch.Run.of(GAIT, {"horizon": 0.3, "robot": "../models/hopper/hopper.yaml"}, max_iterations=3),
             batch.Run.of(GAIT, {"horizon": 0.3}, max_iterations=3, replay=True)]
     result = batch.run_batch(runs, path, workers=1, progress=False)

@@ -75,6 +75,15 @@ def test_directory_reports_and_jupyter_display(optimized, tmp_path):
     assert glissade.write_report(str(tmp_path), str(other)) == str(other) and other.exists()
     assert report.save(tmp_path / "saved.html") == str(tmp_path / "saved.html")
     assert (tmp_path / "saved.html").read_text(encoding="utf-8") == page
+    # The page of the files in memory is the page of the directory; writing the outputs again
+    # replaces the result directory as a whole, so the earlier report goes with the old files.
+    assert glissade.Report.of_outcome(scenario, outcome).page == page
+    files = glissade.optimization_files(scenario, outcome)
+    assert sorted(files) == ["plan.json", "summary.json"] and glissade.report_html_of_files(files) == page
+    with pytest.raises(glissade.InputError, match="plan.json: a file"):
+        glissade.report_html_of_files({"summary.json": files["summary.json"]})
+    glissade.write_optimization_outputs(str(tmp_path), scenario, outcome)
+    assert not (tmp_path / "report.html").exists() and (tmp_path / "saved.html").exists()
 
 
 def test_missing_plan_is_an_input_error(tmp_path):
@@ -89,5 +98,6 @@ def test_write_output_file_is_atomic_and_names_a_bad_path(tmp_path):
     assert target.read_text() == "text" and sorted(p.name for p in target.parent.iterdir()) == ["b.txt"]
     blocker = tmp_path / "file"
     blocker.write_text("")
-    with pytest.raises(glissade.InputError, match="file"):
+    with pytest.raises(glissade.WriteError, match="Not a directory") as error:
         glissade.write_output_file(str(blocker / "x.txt"), "text")
+    assert isinstance(error.value, OSError) and str(blocker) in str(error.value)

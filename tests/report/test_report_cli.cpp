@@ -140,6 +140,14 @@ TEST_F(ReportCli, BadInputExitsWithTwoNamingTheFileAndTheKey) {
   const CommandRun missing = glissade({"report", (dir_ / "nowhere").string()});
   EXPECT_EQ(missing.exitCode, 2) << missing.output;
   EXPECT_NE(missing.output.find("nowhere: a result directory"), std::string::npos) << missing.output;
+  // A page that cannot be written is a failure of the work: exit 1 naming the path and the reason.
+  const fs::path blocked = dir_ / "blocked";
+  fs::create_directories(blocked / "report.html" / "in_the_way");
+  fs::copy(source / "plan.json", blocked / "plan.json");
+  const CommandRun unwritable = glissade({"report", blocked.string()});
+  EXPECT_EQ(unwritable.exitCode, 1) << unwritable.output;
+  EXPECT_NE(unwritable.output.find("error: cannot write '" + (blocked / "report.html").string() + "'"), std::string::npos)
+      << unwritable.output;
 }
 
 }  // namespace

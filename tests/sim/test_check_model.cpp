@@ -3,16 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
 
 #include "dynamics_fixture.hpp"
-#include "glissade/io/input_error.hpp"
 #include "glissade/sim/check_model.hpp"
 #include "glissade/sim/mjcf.hpp"
-#include "command_runner.hpp"
 
 namespace glissade {
 namespace {
@@ -160,39 +157,6 @@ TEST(CheckModelJson, HasTheFourQuantitiesAndTheVerdict) {
     EXPECT_EQ(e.at("sample"), report[q].sample);
     EXPECT_EQ(e.at("passed"), report.passed(q));
   }
-}
-
-TEST(CheckModelJson, WritesAtomicallyAndReportsUnwritablePaths) {
-  const std::filesystem::path dir = glissade::testing::scratchDirectory("glissade_check_model_json");
-  CheckModelOptions options;
-  options.samples = 3;
-  const CheckModelReport report = checkModel(robots()[0].model, options);
-  const std::string path = (dir / "report.json").string();
-  {
-    std::ofstream old(path);
-    old << "previous contents";
-  }
-  writeJson(report, path);
-  std::ifstream in(path);
-  const std::string written((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_EQ(written, toJson(report));
-  int files = 0;
-  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir)) ++files;
-  EXPECT_EQ(files, 1) << "no temporary file is left behind";
-
-  const std::string nested = (dir / "new" / "dir" / "report.json").string();
-  writeJson(report, nested);
-  EXPECT_TRUE(std::filesystem::exists(nested)) << "missing parent directories are created";
-
-  std::ofstream(dir / "a_file") << "not a directory";
-  const std::string unwritable = (dir / "a_file" / "report.json").string();
-  try {
-    writeJson(report, unwritable);
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), unwritable);
-  }
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

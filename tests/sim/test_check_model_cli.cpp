@@ -89,12 +89,15 @@ TEST_F(CheckModelCli, BadFlagsAreBadInput) {
   }
 }
 
-TEST_F(CheckModelCli, UnwritableJsonPathIsBadInput) {
+// A --json file that cannot be written is a failure of the work (exit 1) naming the path and the
+// system's reason, not bad input.
+TEST_F(CheckModelCli, UnwritableJsonPathIsAWriteFailure) {
   std::ofstream(dir_ / "a_file") << "not a directory";
   const std::string json = (dir_ / "a_file" / "out.json").string();
   const CommandRun run = runGlissade({"check-model", robot("hopper"), "--samples", "2", "--json", json});
-  EXPECT_EQ(run.exitCode, 2) << run.output;
-  EXPECT_NE(run.output.find(json), std::string::npos) << run.output;
+  EXPECT_EQ(run.exitCode, 1) << run.output;
+  EXPECT_NE(run.output.find("error: cannot create the directory '" + (dir_ / "a_file").string() + "': Not a directory"),
+            std::string::npos) << run.output;
 }
 
 }  // namespace

@@ -123,19 +123,28 @@ TEST_F(TrackCli, ForcedMetricAndLoops) {
   EXPECT_EQ(executed.at("knots"), 2 * readJson(plan_).at("knots").get<int>());
 }
 
+// A fall is a failure of the run: exit 1 with the reason in one line on stderr (also with
+// --quiet) and nothing written, unless --write-failed asks for the run's files.
 TEST_F(TrackCli, FallExitsOne) {
   json plan = readJson(plan_);
   for (json& u : plan.at("u"))
     for (json& x : u) x = 0.0;
   const std::string limp = file("limp.json", plan.dump());
-  const CommandRun run = runGlissade({"track", limp, "--gains", (dir_ / "zero.yaml").string(), "--out", out("limp")});
+  const CommandRun run = runGlissade({"track", limp, "--gains", (dir_ / "zero.yaml").string(), "--out", out("limp"), "--write-failed"});
   EXPECT_EQ(run.exitCode, 1) << run.output;
   EXPECT_NE(run.output.find("FELL"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("(base height); wrote " + out("limp")), std::string::npos) << run.output;
   const json t = readJson(out("limp") + "/tracking.json");
   EXPECT_EQ(t.at("fell"), true);
   EXPECT_EQ(t.at("completed"), false);
   EXPECT_EQ(t.at("fall").at("reason"), "base height");
   EXPECT_TRUE(fs::exists(out("limp") + "/trajectory.json"));
+
+  const CommandRun quiet = runGlissade({"track", limp, "--gains", (dir_ / "zero.yaml").string(), "--out", out("limp_quiet"), "--quiet"});
+  EXPECT_EQ(quiet.exitCode, 1) << quiet.output;
+  EXPECT_NE(quiet.output.find("error: " + limp + ": the robot fell at "), std::string::npos) << quiet.output;
+  EXPECT_NE(quiet.output.find("(base height); nothing written to " + out("limp_quiet")), std::string::npos) << quiet.output;
+  EXPECT_FALSE(fs::exists(out("limp_quiet")));
 }
 
 TEST_F(TrackCli, BadInputExitsTwo) {

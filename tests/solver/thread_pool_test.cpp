@@ -1,8 +1,11 @@
 #include "glissade/solver/thread_pool.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <set>
 #include <thread>
 #include <vector>
@@ -65,6 +68,43 @@ TEST(ThreadPoolTest, DispatchDoesNotAllocate) {
   for (int repeat = 0; repeat < 10; ++repeat) pool.parallelFor(100, task);
   EXPECT_EQ(counter.count(), 0u);
   EXPECT_EQ(out[99], 198.0);
+}
+
+#if defined(__SANITIZE_ADDRESS__)
+#define GLISSADE_ADDRESS_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define GLISSADE_ADDRESS_SANITIZER 1
+#endif
+#endif
+
+// The system refuses threads part way (here: an address-space limit leaves room
+// for a few thread stacks only): the pool keeps the threads it started and
+// still runs every index once.
+TEST(ThreadPoolTest, KeepsTheThreadsItStartedWhenTheSystemRefusesMore) {
+#ifdef GLISSADE_ADDRESS_SANITIZER
+  GTEST_SKIP() << "an address-space limit and AddressSanitizer's shadow memory "
+                  "do not mix";
+#endif
+  // Runs in a child process (the limit must not reach the other tests).
+  const auto child = [] {
+    long pages = 0;
+    if (std::FILE *statm = std::fopen("/proc/self/statm", "r")) {
+      if (std::fscanf(statm, "%ld", &pages) != 1) pages = 0;
+      std::fclose(statm);
+    }
+    const rlim_t room = static_cast<rlim_t>(pages) * 4096 + (64u << 20);  // about 8 stacks of 8 MiB
+    const rlimit limit{room, room};
+    if (pages == 0 || setrlimit(RLIMIT_AS, &limit) != 0) std::_Exit(3);
+    ThreadPool pool(256);
+    std::vector<int> hits(1000, 0);
+    auto task = [&](int i, int) { ++hits[i]; };
+    pool.parallelFor(1000, task);
+    bool once = true;
+    for (int h : hits) once = once && h == 1;
+    std::_Exit(pool.size() >= 1 && pool.size() < 256 && once ? 0 : 1);
+  };
+  EXPECT_EXIT(child(), ::testing::ExitedWithCode(0), "");
 }
 
 TEST(ThreadPoolTest, RejectsZeroThreads) { EXPECT_THROW(ThreadPool(0), std::invalid_argument); }

@@ -13,8 +13,9 @@ namespace glissade {
 /// without bound.
 inline constexpr int kMaxJsonDepth = 64;
 
-/// Parses `text` read from `file`: InputError(file) for invalid JSON (with the parser's position)
-/// and for nesting deeper than kMaxJsonDepth (with the line).
+/// Parses `text` read from `file`: InputError(file) for invalid JSON (with the parser's position),
+/// for a number past the largest double (1e400: it would read as infinity) and for nesting deeper
+/// than kMaxJsonDepth (with the line).
 nlohmann::json parseJson(const std::string& file, std::string_view text);
 
 /// Reads and parses the JSON file `path`; `what` names the kind of file for messages (e.g.

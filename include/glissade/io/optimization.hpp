@@ -1,6 +1,6 @@
 #pragma once
 // The main job: optimize a scenario from its standing initial guess, roll the result out into a
-// plan, measure it, and write DIR/plan.json and DIR/summary.json.
+// plan, measure it; DIR/plan.json and DIR/summary.json are its files.
 //
 // summary.json: scenario, robot, status, converged, iterations, initial and final cost (and its
 // parts), wall time [s], mean iteration rate [Hz], per-iteration statistics (cost normalized by
@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "glissade/io/result_files.hpp"
 #include "glissade/io/scenario.hpp"
 #include "glissade/problem/initial_guess.hpp"
 #include "glissade/problem/stage_problem.hpp"
@@ -55,7 +56,9 @@ std::string summaryToJson(const Scenario& scenario, const OptimizationOutcome& o
 /// exit 1 for such an outcome, so the previous outputs stay whole.
 std::string outcomeFailure(const OptimizationOutcome& outcome);
 
-/// Writes DIR/plan.json and DIR/summary.json (atomically).
-void writeOptimizationOutputs(const std::string& directory, const Scenario& scenario, const OptimizationOutcome& outcome);
+/// DIR/plan.json and DIR/summary.json of an outcome, to commit (io/result_files.hpp) with any
+/// further file of the run (the report).
+ResultFiles optimizationResultFiles(const std::string& directory, const Scenario& scenario,
+                                    const OptimizationOutcome& outcome);
 
 }  // namespace glissade

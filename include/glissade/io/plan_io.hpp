@@ -37,7 +37,6 @@ struct PlanInfo {
 
 /// The plan as JSON text.
 std::string planToJson(const Model& model, const Plan& plan, const PlanInfo& info);
-void writePlanJson(const std::string& path, const Model& model, const Plan& plan, const PlanInfo& info);
 
 struct LoadedPlan {
   PlanInfo info;
@@ -45,7 +44,12 @@ struct LoadedPlan {
 };
 
 /// Reads q, v, u, control, dt, the contact model (the defaults but mu when contact_model is absent)
-/// and the per-step contact data back (InputError on a malformed file, naming the key).
+/// and the per-step contact data back. InputError on a malformed file, naming the key: a missing
+/// key or a wrong type, dt or mu outside a scenario's ranges, knots not in [1, kMaxKnots], a row
+/// count that is not knots (+ 1), rows of different widths (q 7 + nu, v 6 + nu, u and control nu,
+/// every contact row the same nc >= 1), a number that is not finite or past kMaxInputMagnitude,
+/// a contact mode other than open, stick or slip. (Whether the plan fits a robot is the
+/// reader's check, e.g. sim/tracking.hpp checkPlanFits.)
 LoadedPlan readPlanJson(const std::string& path);
 
 }  // namespace glissade

@@ -2,7 +2,7 @@
 // Scenario files: everything one optimization needs, in YAML (scenarios/*.yaml). Schema (every
 // key is checked: unknown keys and wrong types are InputErrors naming file, key and expectation):
 //
-//   name: emerging_gait                  # optional; default: the file name without extension
+//   name: emerging_gait                  # optional; default: the file name without extension (<= kMaxNameBytes)
 //   robot: ../models/anymal/anymal.yaml  # robot YAML, relative to this file
 //   horizon: 2.0                         # [s] > 0; N = round(horizon / dt) knots, 1 to kMaxKnots
 //   dt: 0.01                             # [s] > 0, default 0.01
@@ -15,8 +15,9 @@
 //      solver: {tolerance: 1e-11, max_iterations: 50}}
 //   input_saturation: true               # eq. (7), default true
 //   initial_state:                       # optional; default: the robot's nominal pose at rest
-//     {base_position: [x, y, z], base_yaw: deg, joints: {name: rad},
+//     {base_position: [x, y, z], base_yaw: deg, joints: {name: rad},          # joints within their limits
 //      base_linear_velocity: [3] (base frame), base_angular_velocity: [3], joint_velocities: {name: rad/s}}
+//     (the limits on these values, and on the contact coefficients, are below: kMaxDistanceInRobotSizes ...)
 //   initial_guess: gravity_compensation  # or zero (paper III-A)
 //   costs:                             # cost terms by key (problem/cost_registry.hpp), in file order;
 //                                      # each term reports its value under its name
@@ -86,6 +87,34 @@ inline constexpr double kMaxPlantRate = 1e5;         ///< [Hz] simulated control
 inline constexpr double kMaxUpdatePeriod = 10.0;     ///< [s] between MPC updates
 inline constexpr double kMaxSimulatedTime = 3600.0;  ///< [s] of a simulated run (MPC, tracking)
 inline constexpr double kMaxPlantTicks = 1e7;        ///< control ticks of a simulated run
+
+/// Limits on values that no type check bounds: each keeps a run's numbers within what the
+/// dynamics, the contact solver and the outputs represent (beyond them a run diverges, overflows
+/// or means nothing), and the parser refuses what is past them, naming the key. A limit with a
+/// unit is derived from the robot: its size L [m] (robotSize below), its mass m [kg], its weight
+/// m |g| [N], its joint limits. Every number is also at most kMaxInputMagnitude and every name at
+/// most kMaxNameBytes (io/yaml_reader.hpp).
+inline constexpr double kMaxDistanceInRobotSizes = 1e4;   ///< initial_state.base_position entries and
+                                                          ///< contact.ground_height: |x| <= 1e4 L
+inline constexpr double kMaxBaseSpeedInRobotSizes = 100;  ///< initial_state.base_linear_velocity: |v| <= 100 L/s
+inline constexpr double kMaxBaseAngularSpeed = 100.0;     ///< [rad/s] initial_state.base_angular_velocity: |w|
+inline constexpr double kMaxYawDegrees = 360.0;           ///< [deg] |initial_state.base_yaw|
+inline constexpr double kJointLimitTolerance = 1e-6;      ///< [rad or m] initial_state.joints lie within the
+                                                          ///< robot's position limits widened by this;
+                                                          ///< initial_state.joint_velocities within its velocity limits
+inline constexpr double kMaxContactExponent = 50.0;       ///< |contact.c1| (eq. (2): exp(50) ~ 5e21 already
+                                                          ///< spans the correction from contact to flight)
+inline constexpr double kMaxContactSharpness = 1e6;       ///< contact.c2 <= 1e6 / L [1/m] (the switch of eq. (2)
+                                                          ///< no narrower than a millionth of the robot)
+inline constexpr double kContactMassRatio = 1e6;          ///< contact.c3 in [m / 1e6, 1e6 m] [kg]
+inline constexpr double kMaxPushInRobotWeights = 100.0;   ///< mpc.disturbances[i].force: |F| <= 100 m |g|; its
+                                                          ///< start and duration at most kMaxSimulatedTime
+// solver: regularization_min <= regularization_max and regularization_initial <= regularization_max.
+
+/// The robot's size L [m]: the longest chain of joint placements, prismatic travel, contact
+/// offsets and radii from the base origin (no point of the robot is further from it in any pose),
+/// and at least the nominal base height and 1 mm.
+double robotSize(const Model& model);
 
 /// Empty if `duration` [s] at `rate` [Hz] is simulated work within the limits above; otherwise
 /// what is expected, for the message of the key or flag that set it.

@@ -6,8 +6,14 @@
 // Cartesian product. Run k writes DIR/<label>/plan.json and summary.json, where <label> joins
 // "key=value" of its overrides ('/', ' ', brackets, braces, ':', '~', '\' and control characters
 // become '_'); a label that another run already has, or longer than kMaxLabelBytes, ends in
-// "~k" instead (cut to fit). The table goes to DIR/sweep.csv and DIR/sweep.json. A run that
-// fails is recorded in its row (error: bad input; failure: anything else), never ends the sweep.
+// "~k" instead (cut to fit). The table goes to DIR/sweep.csv and DIR/sweep.json.
+//
+// Every combination is loaded before anything runs: bad input in any of them is an InputError
+// naming the file, the key and the run, and nothing runs. A run that fails (diverges, cannot be
+// written) is recorded in its row and never ends the sweep. The runs write into a hidden staging
+// folder in DIR; at the end, when every run succeeded (or writeFailed is set), the run
+// directories and the table move into DIR together (io/result_files.hpp: commitStagedEntries),
+// replacing those of the same names; otherwise nothing in DIR changes.
 #include <string>
 #include <vector>
 
@@ -18,6 +24,8 @@ namespace glissade {
 
 /// Longest run directory name [bytes] (file systems allow 255).
 inline constexpr std::size_t kMaxLabelBytes = 120;
+/// Most runs of one sweep (the product of the axes' value counts).
+inline constexpr std::size_t kMaxSweepRuns = 10000;
 
 struct SweepAxis {
   std::string key;
@@ -43,17 +51,19 @@ struct SweepRow {
 struct SweepOptions {
   int jobs = 1;         ///< concurrent optimizations
   int threadsPerJob = 1;
+  bool writeFailed = false;  ///< commit the runs that succeeded and the table even when a run failed
 };
 
-/// Runs every combination; rows in combination order. InputErrors of a combination are recorded
-/// in its row, not thrown; an empty outputDirectory or one that is a file throws InputError (--out). `progress` (optional) is called after each finished run.
+/// Runs every combination and commits the outputs as above; rows in combination order. Throws
+/// InputError for bad input in any combination, more than kMaxSweepRuns runs, or an empty
+/// outputDirectory or one that is a file (--out); WriteError when the commit fails (DIR then as
+/// before). `progress` (optional) is called after each finished run.
 std::vector<SweepRow> runSweep(const std::string& scenarioFile, const std::vector<SweepAxis>& axes,
                                const std::string& outputDirectory, const SweepOptions& options,
                                const std::function<void(const SweepRow&)>& progress = {});
 
-/// The table as CSV (one row per run) and JSON; both written by writeSweepTable.
+/// The table as CSV (one row per run) and JSON.
 std::string sweepCsv(const std::vector<SweepRow>& rows);
 std::string sweepJson(const std::vector<SweepRow>& rows);
-void writeSweepTable(const std::string& outputDirectory, const std::vector<SweepRow>& rows);
 
 }  // namespace glissade

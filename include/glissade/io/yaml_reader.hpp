@@ -2,6 +2,13 @@
 // Strict YAML access for the boundary: every failure is an InputError naming the file, the dotted
 // key (e.g. "costs.goal.base_position[2]") and what was expected, with the line when known.
 // Unknown keys are errors (checkKeys), not silently ignored.
+//
+// Limits every value read here meets, whatever its key (the keys add their own, tighter limits):
+//  - a number is finite and at most kMaxInputMagnitude in magnitude: no quantity of any glissade
+//    input is larger (masses, lengths, weights, gains, rates, times in SI units), and squares
+//    and products of such numbers stay far from overflow;
+//  - a string is at most kMaxStringBytes long (a path is at most PATH_MAX); a name (name())
+//    at most kMaxNameBytes, without control characters (it is printed and written to outputs).
 #include <initializer_list>
 #include <optional>
 #include <string>
@@ -16,7 +23,15 @@
 
 namespace glissade {
 
-/// The content of a regular file, or nothing if it cannot be read.
+/// Largest magnitude of a number in a YAML input.
+inline constexpr double kMaxInputMagnitude = 1e15;
+/// Longest string value [bytes].
+inline constexpr std::size_t kMaxStringBytes = 4096;
+/// Longest name (scenario, robot, contact point) [bytes].
+inline constexpr std::size_t kMaxNameBytes = 256;
+
+/// The content of a regular file, or nothing if it cannot be read (also when reading fails
+/// part way, e.g. /proc/self/mem).
 std::optional<std::string> readTextFile(const std::string& path);
 
 /// Parses the YAML file `path` whose root must be a mapping; `what` names the kind of file for
@@ -43,6 +58,7 @@ class YamlReader {
   /// map[name], which must exist.
   YAML::Node required(const YAML::Node& map, const std::string& key, const char* name) const;
 
+  /// A finite number of magnitude at most kMaxInputMagnitude.
   double number(const YAML::Node& node, const std::string& key) const;
   double positive(const YAML::Node& node, const std::string& key) const;
   double nonNegative(const YAML::Node& node, const std::string& key) const;
@@ -50,7 +66,10 @@ class YamlReader {
   double inRange(const YAML::Node& node, const std::string& key, double lo, double hi) const;
   int integer(const YAML::Node& node, const std::string& key, int lo, int hi) const;
   bool boolean(const YAML::Node& node, const std::string& key) const;
+  /// A scalar of at most kMaxStringBytes.
   std::string string(const YAML::Node& node, const std::string& key) const;
+  /// A non-empty string of at most kMaxNameBytes without control characters.
+  std::string name(const YAML::Node& node, const std::string& key) const;
   /// A list of exactly n numbers.
   Eigen::VectorXd numbers(const YAML::Node& node, const std::string& key, int n) const;
 

@@ -101,6 +101,11 @@ class Model {
 
   /// Total mass [kg].
   double totalMass() const { return totalMass_; }
+  /// Reach [m]: the longest chain of joint placement translations (plus the travel of prismatic
+  /// joints within finite limits) and contact offsets from the base origin, an upper bound of the
+  /// distance of any body frame origin or contact sphere centre from the base origin in any
+  /// configuration. The length scale of the robot (limits in io/scenario.hpp, robot_loader.hpp).
+  double reach() const { return reach_; }
   /// Number of bodies in the subtree rooted at body i (including i).
   int subtreeSize(int i) const { return subtreeSize_[i]; }
   /// First v index of body i's joint (0 for the base).
@@ -130,6 +135,7 @@ class Model {
   std::vector<LockedJoint> locked_;
   Vec3 gravity_ = Vec3(0.0, 0.0, -9.81);
   double totalMass_ = 0.0;
+  double reach_ = 0.0;
   std::vector<int> subtreeSize_;
   std::vector<int> dofParent_;
   std::vector<std::vector<int>> supportDofs_;

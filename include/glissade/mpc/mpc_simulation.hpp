@@ -40,6 +40,7 @@
 #include <string>
 #include <vector>
 
+#include "glissade/io/result_files.hpp"
 #include "glissade/io/scenario.hpp"
 #include "glissade/mpc/mpc.hpp"
 #include "glissade/problem/plan.hpp"
@@ -134,9 +135,9 @@ int longestRun(const std::vector<bool>& flags);
 /// compute_ms, cost, status, adopted, step, line_search_trials, base_force, deviation,
 /// planned_contact_forces [nc][3]). DIR/plan.json: the first solve's plan (initialPlan), so that
 /// `glissade report DIR` shows it with the executed motion overlaid. DIR/summary.json: settings,
-/// recovery, compute-time quantiles, realtime share, contact loads, fall. All atomically;
-/// InputError naming a file that cannot be written.
-void writeMpcOutputs(const std::string& directory, const Scenario& scenario, const MpcReport& report);
+/// recovery, compute-time quantiles, realtime share, contact loads, fall. To commit
+/// (io/result_files.hpp) with the report.
+ResultFiles mpcResultFiles(const std::string& directory, const Scenario& scenario, const MpcReport& report);
 std::string mpcSummaryToJson(const Scenario& scenario, const MpcReport& report);
 
 }  // namespace glissade

@@ -14,12 +14,20 @@
 // A missing or malformed required file or key is an InputError naming the file and the key.
 #include <string>
 
+#include "glissade/io/result_files.hpp"
+
 namespace glissade {
 
-/// The report page of DIR.
+/// The report page of a result held in memory (the files above by name; io/result_files.hpp):
+/// a command computes its report before it commits its files, so the page and the files are
+/// replaced together.
+std::string reportHtml(const ResultFiles& files);
+
+/// The report page of DIR (its files read into memory).
 std::string reportHtml(const std::string& directory);
 
-/// Writes the report of DIR to `file` (default DIR/report.html) atomically; returns the path written.
+/// Writes the report of DIR to `file` (default DIR/report.html) atomically; returns the path
+/// written. WriteError when it cannot be written.
 std::string writeReport(const std::string& directory, const std::string& file = {});
 
 }  // namespace glissade

@@ -75,9 +75,5 @@ CheckModelReport compareWithMujoco(const Model& model, MujocoModel& mujoco, cons
 /// (a non-finite error is written as null).
 std::string toJson(const CheckModelReport& report);
 
-/// Writes toJson(report) to `path` atomically (io/atomic_file.hpp: temporary file in the same
-/// directory, then rename; missing parent directories are created). Throws InputError naming
-/// `path` when it cannot be written.
-void writeJson(const CheckModelReport& report, const std::string& path);
 
 }  // namespace glissade

@@ -32,6 +32,7 @@
 
 #include "glissade/contact/contact_model.hpp"
 #include "glissade/io/plan_io.hpp"
+#include "glissade/io/result_files.hpp"
 #include "glissade/model/model.hpp"
 #include "glissade/problem/plan.hpp"
 #include "glissade/sim/mujoco_plant.hpp"
@@ -181,9 +182,9 @@ struct TrackingSource {
 /// tracking.json (layout in docs/tracking.md).
 std::string trackingToJson(const Model& model, const TrackingReport& report, const TrackingSource& source);
 
-/// Writes DIR/tracking.json and DIR/trajectory.json (the executed Plan, io/plan_io.hpp layout),
-/// atomically. Throws InputError naming the file when it cannot be written.
-void writeTrackingOutputs(const std::string& directory, const Model& model, const TrackingReport& report,
-                          const TrackingSource& source);
+/// DIR/tracking.json and DIR/trajectory.json (the executed Plan, io/plan_io.hpp layout), to
+/// commit together (io/result_files.hpp).
+ResultFiles trackingResultFiles(const std::string& directory, const Model& model, const TrackingReport& report,
+                                const TrackingSource& source);
 
 }  // namespace glissade

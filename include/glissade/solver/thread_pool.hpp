@@ -23,7 +23,9 @@ namespace glissade {
 
 class ThreadPool {
  public:
-  /// threads >= 1: the total including the caller.
+  /// threads >= 1: the total including the caller. When the system refuses to start a thread
+  /// (std::system_error: a process or memory limit), the pool keeps the threads already started
+  /// and size() says how many there are; results do not depend on it (see above).
   explicit ThreadPool(int threads);
   ~ThreadPool();
   ThreadPool(const ThreadPool&) = delete;

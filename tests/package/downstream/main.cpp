@@ -35,8 +35,10 @@ int main(int argc, char** argv) {
     std::printf("mujoco: %d steps executed, completed: %s\n", tracked.executed.knots(), tracked.completed ? "yes" : "no");
 #endif
 #if DOWNSTREAM_WITH_REPORT
-    glissade::writeOptimizationOutputs(argv[2], s, o);
-    const std::string page = glissade::writeReport(argv[2]);
+    glissade::ResultFiles files = glissade::optimizationResultFiles(argv[2], s, o);
+    files.set("report.html", glissade::reportHtml(files));
+    glissade::commitResultFiles(files);
+    const std::string page = files.path("report.html");
     std::printf("report: %s\n", page.c_str());
 #endif
     return 0;
