@@ -41,9 +41,17 @@ if(GLISSADE_BUILD_FUZZERS)
     message(FATAL_ERROR "GLISSADE_BUILD_FUZZERS needs Clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}: "
                         "configure with -DCMAKE_CXX_COMPILER=clang++-14 (scripts/install-deps.sh installs it)")
   endif()
-  # Coverage feedback from all of the library's code (its callbacks come with the sanitizers'
-  # runtime, or with libFuzzer's without them); the fuzz targets add libFuzzer's main.
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  # libFuzzer's coverage instrumentation (fuzz/CMakeLists.txt): "readers" puts it in the modules
+  # whose readers the targets fuzz (io, model; the report's reader), so that the numeric code the
+  # unit tests of the same tree run stays as fast; "all" in all of the code (the long runs). Every
+  # program links the runtime of its callbacks.
+  set(GLISSADE_FUZZ_COVERAGE readers CACHE STRING "Code with libFuzzer's coverage instrumentation: readers or all")
+  set_property(CACHE GLISSADE_FUZZ_COVERAGE PROPERTY STRINGS readers all)
+  if(GLISSADE_FUZZ_COVERAGE STREQUAL "all")
+    add_compile_options(-fsanitize=fuzzer-no-link)
+  elseif(NOT GLISSADE_FUZZ_COVERAGE STREQUAL "readers")
+    message(FATAL_ERROR "GLISSADE_FUZZ_COVERAGE is readers or all, not '${GLISSADE_FUZZ_COVERAGE}'")
+  endif()
   add_link_options(-fsanitize=fuzzer-no-link)
 endif()
 

@@ -68,16 +68,21 @@ test-sanitize: build-sanitize
 test: test-release test-python test-sanitize
 
 # The recorded long fuzz runs (docs/reliability.md, "Fuzzing"): an optimized fuzzing build
-# (-O2 -g with asserts, ASan, UBSan, libFuzzer; the core and the report's reader, no tests), then
-# each target for FUZZ_RUNS executions, one after the other at low priority; a crashing input is
-# kept in build/fuzz-findings, the logs in $(FUZZ)/fuzz/long/<target>/fuzz.log.
+# (-O2 -g with asserts, ASan, UBSan, libFuzzer's coverage in all of the code; the core and the
+# report's reader, no tests), then each of FUZZ_TARGETS for FUZZ_RUNS executions, one after the
+# other at low priority, each its own build (brought up to date before its run); a crashing input
+# is kept in build/fuzz-findings, the logs in $(FUZZ)/fuzz/long/<target>/fuzz.log. Fails if any
+# run found something, after running them all.
+FUZZ_TARGETS ?= robot_yaml urdf scenario plan summary
 fuzz: deps
 	cmake -S . -B $(FUZZ) -DCMAKE_CXX_COMPILER=$(CLANGXX) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g" -DGLISSADE_SANITIZE=ON -DGLISSADE_BUILD_FUZZERS=ON \
-	  -DGLISSADE_WITH_MUJOCO=OFF -DGLISSADE_WITH_REPORT=OFF -DGLISSADE_BUILD_TESTS=OFF \
+	  -DGLISSADE_FUZZ_COVERAGE=all -DGLISSADE_WITH_MUJOCO=OFF -DGLISSADE_WITH_REPORT=OFF -DGLISSADE_BUILD_TESTS=OFF \
 	  -DGLISSADE_FUZZ_RUNS=$(FUZZ_RUNS) -DGLISSADE_FUZZ_FINDINGS=$(CURDIR)/build/fuzz-findings
 	cmake --build $(FUZZ) -j $(JOBS)
-	nice -n 19 cmake --build $(FUZZ) --target fuzz_long -- -k
+	status=0; for t in $(FUZZ_TARGETS); do \
+	  nice -n 19 cmake --build $(FUZZ) --target fuzz_$${t}_long || status=1; \
+	done; exit $$status
 
 # Benchmarks are built with -march=native in their own tree.
 bench: deps

@@ -4,8 +4,10 @@
 #
 #   ctest -L fuzz           Fuzz.<name>: a bounded run (GLISSADE_FUZZ_TIME seconds) from the seeds
 #                           below, one fuzzer at a time; fails on any finding
-#   build target fuzz_long  the recorded long runs (GLISSADE_FUZZ_RUNS executions each, one after
-#                           the other; `make fuzz`), findings to GLISSADE_FUZZ_FINDINGS
+#   build target fuzz_<name>_long
+#                           a recorded long run (GLISSADE_FUZZ_RUNS executions; `make fuzz` builds
+#                           each in turn), findings to GLISSADE_FUZZ_FINDINGS; fuzz_long: all of
+#                           them in one build (whose libraries are not rebuilt between the runs)
 #
 # Seeds: the tests' bad-input files, the shipped robots and scenarios, and fuzz/corpus/<name>;
 # each run copies them into a fresh corpus in the build tree (run_fuzzer.cmake).
@@ -15,15 +17,27 @@ set(GLISSADE_FUZZ_FINDINGS ${PROJECT_BINARY_DIR}/fuzz-findings CACHE PATH
     "Where the long fuzz runs write crashing inputs")
 set(fuzz_options -timeout=10 -rss_limit_mb=2048)
 
+# GLISSADE_FUZZ_COVERAGE=readers (top-level CMakeLists.txt): coverage feedback from the reader
+# modules only (with "all" every library already has it).
+if(GLISSADE_FUZZ_COVERAGE STREQUAL "readers")
+  foreach(library glissade_io_base glissade_io glissade_model)
+    target_compile_options(${library} PRIVATE -fsanitize=fuzzer-no-link)
+  endforeach()
+endif()
+
 # The summary is read by the report. Without the report component (no Node.js to bundle its page)
 # the target compiles the component's report.cpp itself, with a page template that holds only the
 # data placeholder, so it still runs the real summary reader.
 if(TARGET glissade_report)
   set(report_library glissade_report)
+  if(GLISSADE_FUZZ_COVERAGE STREQUAL "readers")
+    target_compile_options(glissade_report PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
 else()
   add_library(glissade_fuzz_report STATIC ${PROJECT_SOURCE_DIR}/src/report/report.cpp page_template_data_only.cpp)
   target_include_directories(glissade_fuzz_report PRIVATE ${PROJECT_SOURCE_DIR}/src/report)
   target_link_libraries(glissade_fuzz_report PUBLIC glissade_io_base PRIVATE nlohmann_json::nlohmann_json)
+  target_compile_options(glissade_fuzz_report PRIVATE -fsanitize=fuzzer-no-link)
   set(report_library glissade_fuzz_report)
 endif()
 
