@@ -24,13 +24,55 @@ cmake_dependent_option(GLISSADE_BUILD_CLI "The glissade command (CLI11)" ON
 cmake_dependent_option(GLISSADE_BUILD_BENCH "The Google Benchmark suite" ON "GLISSADE_WITH_MUJOCO" OFF)
 option(GLISSADE_BUILD_PYTHON "The Python module (pybind11, numpy)" OFF)
 option(GLISSADE_NATIVE "Compile with -march=native (for benchmarks on this machine)" OFF)
+option(GLISSADE_PORTABLE "Binaries for any x86-64 CPU (SSE2): no AVX2/FMA even where the build machine has them" OFF)
 option(GLISSADE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GLISSADE_BUILD_TESTS "Build the test suite" ON)
 option(GLISSADE_BUILD_FUZZERS "The libFuzzer targets of fuzz/ (Clang; best with GLISSADE_SANITIZE)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-unused-parameter)
+# Vector instructions (docs/install.md): AVX2 and FMA by default where the compiler and the build
+# machine have them (MuJoCo's build likewise enables AVX), SSE2 with GLISSADE_PORTABLE, everything
+# this machine has with GLISSADE_NATIVE. GLISSADE_CPU_FEATURES lists what the binaries then need;
+# they check it at start-up (src/model/cpu_features.cpp) instead of dying of an illegal instruction.
+set(GLISSADE_CPU_FEATURES "")
 if(GLISSADE_NATIVE)
-  add_compile_options(-march=native)
+  set(vector_flags -march=native)
+elseif(NOT GLISSADE_PORTABLE AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$")
+  include(CheckCXXSourceRuns)
+  set(CMAKE_REQUIRED_FLAGS "-mavx2 -mfma")
+  check_cxx_source_runs("int main() { __builtin_cpu_init(); return __builtin_cpu_supports(\"avx2\") && __builtin_cpu_supports(\"fma\") ? 0 : 1; }"
+                        GLISSADE_BUILD_MACHINE_HAS_AVX2_FMA)
+  unset(CMAKE_REQUIRED_FLAGS)
+  if(GLISSADE_BUILD_MACHINE_HAS_AVX2_FMA)
+    set(vector_flags -mavx2 -mfma)
+  else()
+    message(STATUS "glissade: the compiler or this machine lacks AVX2/FMA; building for SSE2")
+  endif()
+endif()
+if(vector_flags)
+  add_compile_options(${vector_flags})
+  # GCC 12 reports the packet loops of Eigen's assignments between runtime-sized blocks and
+  # 3-vectors, which never run for 3 coefficients, as out-of-bounds reads once AVX is on; the
+  # sanitizer tree (Clang, AddressSanitizer, the same vector flags) checks the real accesses.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-array-bounds)
+  endif()
+  if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$")
+    include(CheckCXXSourceCompiles)
+    list(JOIN vector_flags " " CMAKE_REQUIRED_FLAGS)
+    string(MAKE_C_IDENTIFIER "${CMAKE_REQUIRED_FLAGS}" flavour)
+    foreach(feature avx avx2 fma avx512f)
+      string(TOUPPER ${feature} macro)
+      check_cxx_source_compiles("#ifndef __${macro}__\n#error\n#endif\nint main() { return 0; }" GLISSADE_${flavour}_ENABLES_${macro})
+      if(GLISSADE_${flavour}_ENABLES_${macro})
+        list(APPEND GLISSADE_CPU_FEATURES ${feature})
+      endif()
+    endforeach()
+    unset(CMAKE_REQUIRED_FLAGS)
+  endif()
+endif()
+if(GLISSADE_CPU_FEATURES)
+  message(STATUS "glissade: the binaries need these CPU features: ${GLISSADE_CPU_FEATURES}")
 endif()
 if(GLISSADE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -77,6 +119,9 @@ add_library(glissade_headers INTERFACE)
 target_include_directories(glissade_headers INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                                       $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(glissade_headers INTERFACE Eigen3::Eigen Threads::Threads)
+# Eigen's object layout depends on the vector instructions (alignment of fixed-size members), so
+# code that uses glissade's headers, here or in a user's project, is compiled with the same flags.
+target_compile_options(glissade_headers INTERFACE ${vector_flags})
 add_library(glissade INTERFACE)
 add_subdirectory(src)
 

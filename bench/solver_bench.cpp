@@ -1,10 +1,15 @@
 // Solver timings at quadruped size: ndx = 36 (2 nv), nu = 12, N = 100 knots, on a random stable
 // linear-quadratic problem (solver/linear_quadratic_problem.hpp), so the problem's own cost is
-// negligible and the figures are the solver's.
+// negligible and the figures are the solver's; and the backward pass on the quadruped's own
+// linearization (the emerging-gait scenario at its standing guess).
 #include <benchmark/benchmark.h>
 
+#include <span>
+#include <string>
 #include <vector>
 
+#include "glissade/io/optimization.hpp"
+#include "glissade/io/scenario.hpp"
 #include "glissade/solver/ilqr.hpp"
 #include "glissade/solver/linear_quadratic_problem.hpp"
 #include "glissade/solver/riccati.hpp"
@@ -26,6 +31,22 @@ benchmark::Counter timePerKnot() {
   return benchmark::Counter(kKnots, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
+// Times the backward pass over linearizations made beforehand.
+void timeBackwardPass(benchmark::State& state, std::span<const KnotDerivatives> knots,
+                      const glissade::TerminalDerivatives& terminal, int ndx, int nu) {
+  const auto N = knots.size();
+  glissade::RiccatiWorkspace riccati(ndx, nu);
+  std::vector<Eigen::VectorXd> ks(N, Eigen::VectorXd::Zero(nu));
+  std::vector<Eigen::MatrixXd> Ks(N, Eigen::MatrixXd::Zero(nu, ndx));
+  for (auto _ : state) {
+    const glissade::RiccatiResult result = glissade::riccatiBackwardPass(knots, terminal, 1e-9, riccati, ks, Ks);
+    benchmark::DoNotOptimize(result);
+    if (!result.success) state.SkipWithError("backward pass failed");
+  }
+  state.counters["per_knot"] =
+      benchmark::Counter(double(N), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 void BM_RiccatiBackwardPass(benchmark::State& state) {
   const LinearQuadraticProblem problem = LinearQuadraticProblem::random(kNdx, kNu, kKnots, 1);
   std::vector<KnotDerivatives> knots(kKnots, KnotDerivatives(kNdx, kNu));
@@ -34,17 +55,27 @@ void BM_RiccatiBackwardPass(benchmark::State& state) {
   const Eigen::VectorXd x = Eigen::VectorXd::Zero(kNdx), u = Eigen::VectorXd::Zero(kNu);
   for (int n = 0; n < kKnots; ++n) problem.linearize(n, x, u, *ws, knots[n]);
   problem.linearizeTerminal(x, *ws, terminal);
-  glissade::RiccatiWorkspace riccati(kNdx, kNu);
-  std::vector<Eigen::VectorXd> ks(kKnots, Eigen::VectorXd::Zero(kNu));
-  std::vector<Eigen::MatrixXd> Ks(kKnots, Eigen::MatrixXd::Zero(kNu, kNdx));
-  for (auto _ : state) {
-    const glissade::RiccatiResult result = glissade::riccatiBackwardPass(knots, terminal, 1e-9, riccati, ks, Ks);
-    benchmark::DoNotOptimize(result);
-    if (!result.success) state.SkipWithError("backward pass failed");
-  }
-  state.counters["per_knot"] = timePerKnot();
+  timeBackwardPass(state, knots, terminal, kNdx, kNu);
 }
 BENCHMARK(BM_RiccatiBackwardPass)->Unit(benchmark::kMicrosecond);
+
+// The quadruped's linearization: N = 100 knots of the emerging-gait problem (1 s at dt = 0.01)
+// at the standing guess, made once before timing.
+void BM_RiccatiBackwardPassQuadruped(benchmark::State& state) {
+  static const glissade::Scenario scenario = glissade::loadScenario(
+      std::string(GLISSADE_SOURCE_DIR) + "/scenarios/emerging_gait.yaml", {{"horizon", "1.0"}});
+  static const glissade::StageProblem problem = glissade::scenarioProblem(scenario);
+  static const glissade::StandingGuess guess = glissade::scenarioGuess(scenario);
+  const int N = problem.horizon(), ndx = problem.ndx(), nu = problem.nu();
+  std::vector<KnotDerivatives> knots(N, KnotDerivatives(ndx, nu));
+  glissade::TerminalDerivatives terminal(ndx);
+  auto ws = problem.createWorkspace();
+  for (int n = 0; n < N; ++n)
+    if (!problem.linearize(n, guess.xs[n], guess.us[n], *ws, knots[n])) state.SkipWithError("linearization failed");
+  problem.linearizeTerminal(guess.xs[N], *ws, terminal);
+  timeBackwardPass(state, knots, terminal, ndx, nu);
+}
+BENCHMARK(BM_RiccatiBackwardPassQuadruped)->Unit(benchmark::kMicrosecond);
 
 // One MPC iteration (iterate(): rollout, parallel linearization, backward pass, line search)
 // with a closed-loop warm start shifted by one knot; argument: threads.

@@ -23,4 +23,4 @@ costs:
       base_linear_velocity: [50, 50, 50]
       base_angular_velocity: [50, 50, 50]
 solver:
-  max_iterations: 300
+  max_iterations: 400  # converges (control step) after 317 iterations in the default (AVX2/FMA) build

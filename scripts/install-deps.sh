@@ -14,6 +14,7 @@ packages=(
   python3-venv python3-setuptools python3-wheel python3-pytest python3-matplotlib  # its install, tests, examples
   python3-distributed python3-zarr python3-xarray python3-pandas python3-tqdm python3-yaml  # glissade.batch
   chromium
+  qemu-user                                           # the start-up CPU check, run on an emulated older CPU
 )
 
 missing=()

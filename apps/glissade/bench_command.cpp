@@ -16,6 +16,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -26,6 +27,7 @@
 #include "glissade/io/input_error.hpp"
 #include "glissade/io/scenario.hpp"
 #include "glissade/io/yaml_reader.hpp"
+#include "glissade/model/cpu_features.hpp"
 #include "glissade/model/robot_loader.hpp"
 #include "glissade/problem/initial_guess.hpp"
 #include "glissade/problem/stage_problem.hpp"
@@ -114,14 +116,11 @@ BenchRun run(const Model& model, double horizon, int threads, int iterations) {
   return r;
 }
 
-const char* simd() {
-#if defined(__AVX512F__)
-  return "avx512";
-#elif defined(__AVX2__)
-  return "avx2";
-#else
-  return "sse2";
-#endif
+// The vector instructions the build uses (model/cpu_features.hpp), e.g. "avx,avx2,fma"; "sse2" for a portable build.
+std::string simd() {
+  std::string features;
+  for (std::string_view f : requiredCpuFeatures()) features += (features.empty() ? "" : ",") + std::string(f);
+  return features.empty() ? "sse2" : features;
 }
 
 const BenchRun* find(const std::vector<BenchRun>& runs, double horizon, int threads) {
@@ -159,7 +158,7 @@ nlohmann::json toJson(const Model& model, const BenchArguments& a, const std::ve
 
 void print(const Model& model, const BenchArguments& a, const std::vector<BenchRun>& runs) {
   std::printf("glissade bench: %s, dt %.3g s, mean of %d iterations after %d warm-up (%s)\n", model.name().c_str(), kDt,
-              a.iterations, kWarmUp, simd());
+              a.iterations, kWarmUp, simd().c_str());
   std::printf("%8s %6s %7s %9s %11s %9s %12s %10s %8s %7s\n", "horizon", "knots", "threads", "rollout", "linearize",
               "backward", "line search", "iteration", "rate", "trials");
   std::printf("%8s %6s %7s %9s %11s %9s %12s %10s %8s %7s\n", "[s]", "", "", "[ms]", "[ms]", "[ms]", "[ms]", "[ms]",

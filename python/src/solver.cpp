@@ -48,6 +48,8 @@ py::dict iterationDict(const IterationStatistics& s, const std::vector<std::stri
   d["expected_full_step_decrease"] = s.expectedFullStepDecrease;
   d["expected_decrease"] = s.expectedDecrease;
   d["actual_decrease"] = s.actualDecrease;
+  d["control_step"] = s.controlStep;
+  d["control_magnitude"] = s.controlMagnitude;
   d["line_search_trials"] = s.lineSearchTrials;
   d["rollout_failures"] = s.rolloutFailures;
   d["factorization_failures"] = s.factorizationFailures;
@@ -63,6 +65,8 @@ void bindSolver(py::module_& m) {
   py::enum_<SolverStatus>(m, "SolverStatus")
       .value("CONVERGED_EXPECTED_DECREASE", SolverStatus::ConvergedExpectedDecrease)
       .value("CONVERGED_COST_DECREASE", SolverStatus::ConvergedCostDecrease)
+      .value("CONVERGED_COST_STATIONARY", SolverStatus::ConvergedCostStationary)
+      .value("CONVERGED_CONTROL_STEP", SolverStatus::ConvergedControlStep)
       .value("ITERATION_LIMIT", SolverStatus::IterationLimit)
       .value("FAILED_INITIAL_ROLLOUT", SolverStatus::FailedInitialRollout)
       .value("FAILED_LINEARIZATION", SolverStatus::FailedLinearization)
@@ -81,7 +85,12 @@ void bindSolver(py::module_& m) {
       .def_readwrite("regularization_initial", &SolverOptions::regularizationInitial)
       .def_readwrite("regularization_min", &SolverOptions::regularizationMin)
       .def_readwrite("regularization_max", &SolverOptions::regularizationMax)
-      .def_readwrite("line_search_trials", &SolverOptions::lineSearchMaxTrials);
+      .def_readwrite("line_search_trials", &SolverOptions::lineSearchMaxTrials)
+      .def_readwrite("stationary_window", &SolverOptions::stationaryWindow, "iterations of the cost-stationarity rule")
+      .def_readwrite("stationary_tolerance", &SolverOptions::stationaryTolerance,
+                     "relative cost change over the window that ends a solve as converged")
+      .def_readwrite("control_step_tolerance", &SolverOptions::controlStepTolerance,
+                     "relative control step below which no descent at maximum regularization is convergence");
 
   py::class_<IlqrSolver>(m, "IlqrSolver", "iLQR by single shooting on a problem (which it keeps alive).")
       .def(py::init<const ShootingProblem&, const SolverOptions&>(), py::arg("problem"), py::arg("options") = SolverOptions{},
@@ -112,6 +121,12 @@ void bindSolver(py::module_& m) {
         });
       }, py::arg("callback"), "callback(statistics: dict) after every iteration, on the calling thread; None removes it")
       .def_property_readonly("status", &IlqrSolver::status)
+      .def_property_readonly("stop_criterion", [](const IlqrSolver& s) {
+        py::dict d;
+        d["value"] = s.stopCriterion().value;
+        d["threshold"] = s.stopCriterion().threshold;
+        return d;
+      }, "{'value', 'threshold'}: what the rule that ended the last solve measured (relative), and its tolerance")
       .def_property_readonly("xs", [](const IlqrSolver& s) {
         return stackRows(s.xs(), s.problem().nx());
       }, "(N + 1, nx) states of the last trajectory")

@@ -34,6 +34,7 @@ OptimizationOutcome optimizeScenario(const Scenario& scenario, const OptimizeOpt
   const auto start = std::chrono::steady_clock::now();
   OptimizationOutcome out;
   out.status = solver.solve(scenario.x0, WarmStart{guess.us, guess.xs, guess.Ks});
+  out.stopCriterion = solver.stopCriterion();
   out.wallTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   out.threads = solver.threads();
   out.initialCost = solver.initialCost();
@@ -59,6 +60,7 @@ std::string summaryToJson(const Scenario& scenario, const OptimizationOutcome& o
   j["robot"] = model.name();
   j["status"] = toString(o.status);
   j["converged"] = converged(o.status);
+  j["stop_criterion"] = {{"value", o.stopCriterion.value}, {"threshold", o.stopCriterion.threshold}};
   j["iterations"] = o.iterations.size();
   j["initial_cost"] = o.initialCost;
   j["final_cost"] = o.finalCost;
@@ -80,6 +82,8 @@ std::string summaryToJson(const Scenario& scenario, const OptimizationOutcome& o
                        {"regularization", s.regularization},
                        {"expected_decrease", s.expectedDecrease},
                        {"actual_decrease", s.actualDecrease},
+                       {"control_step", s.controlStep},
+                       {"control_magnitude", s.controlMagnitude},
                        {"line_search_trials", s.lineSearchTrials},
                        {"rollout_failures", s.rolloutFailures},
                        {"factorization_failures", s.factorizationFailures},

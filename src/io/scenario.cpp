@@ -187,7 +187,8 @@ class ScenarioParser {
   void parseSolver(const YAML::Node& n, SolverOptions& o) const {
     const std::string k = "solver";
     y_.checkKeys(n, k, {"max_iterations", "threads", "cost_tolerance", "expected_decrease_tolerance",
-                        "regularization_initial", "regularization_min", "regularization_max", "line_search_trials"});
+                        "regularization_initial", "regularization_min", "regularization_max", "line_search_trials",
+                        "stationary_window", "stationary_tolerance", "control_step_tolerance"});
     if (n["max_iterations"]) o.maxIterations = y_.integer(n["max_iterations"], "solver.max_iterations", 1, kMaxIterations);
     if (n["threads"]) o.threads = y_.integer(n["threads"], "solver.threads", 0, kMaxThreads);
     if (n["cost_tolerance"]) o.costTolerance = y_.inRange(n["cost_tolerance"], "solver.cost_tolerance", 0.0, 1.0);
@@ -209,6 +210,12 @@ class ScenarioParser {
               "solver.regularization_initial <= solver.regularization_max (got " + formatNumber(o.regularizationInitial) +
                   " > " + max + ")");
     if (n["line_search_trials"]) o.lineSearchMaxTrials = y_.integer(n["line_search_trials"], "solver.line_search_trials", 1, 60);
+    if (n["stationary_window"])
+      o.stationaryWindow = y_.integer(n["stationary_window"], "solver.stationary_window", 1, kMaxIterations);
+    if (n["stationary_tolerance"])
+      o.stationaryTolerance = y_.inRange(n["stationary_tolerance"], "solver.stationary_tolerance", 0.0, 1.0);
+    if (n["control_step_tolerance"])
+      o.controlStepTolerance = y_.inRange(n["control_step_tolerance"], "solver.control_step_tolerance", 0.0, 1.0);
   }
 
   MpcSettings mpc(const YAML::Node& n, double dt) const {

@@ -36,6 +36,9 @@ const SolverOptions& validated(const SolverOptions& o) {
   require(std::isfinite(o.regularizationMax), "SolverOptions.regularizationMax must be finite");
   require(o.regularizationInitial >= 0.0 && o.regularizationInitial <= o.regularizationMax,
           "SolverOptions.regularizationInitial must be in [0, regularizationMax]");
+  require(o.stationaryWindow >= 1, "SolverOptions.stationaryWindow must be >= 1");
+  require(o.stationaryTolerance >= 0.0, "SolverOptions.stationaryTolerance must be >= 0");
+  require(o.controlStepTolerance >= 0.0, "SolverOptions.controlStepTolerance must be >= 0");
   require(o.regularizationFactor > 1.0 && std::isfinite(o.regularizationFactor),
           "SolverOptions.regularizationFactor must be > 1");
   require(o.maxStepSize > 0.0 && o.maxStepSize <= 1.0, "SolverOptions.maxStepSize must be in (0, 1]");
@@ -43,6 +46,12 @@ const SolverOptions& validated(const SolverOptions& o) {
   require(o.lineSearchMaxTrials >= 1, "SolverOptions.lineSearchMaxTrials must be >= 1");
   require(o.armijo >= 0.0 && o.armijo < 1.0, "SolverOptions.armijo must be in [0, 1)");
   return o;
+}
+
+// x / |scale|, finite for finite x (a zero scale counts as the smallest normal number).
+double relative(double x, double scale) {
+  const double r = x / std::max(std::abs(scale), std::numeric_limits<double>::min());
+  return std::clamp(r, -std::numeric_limits<double>::max(), std::numeric_limits<double>::max());
 }
 
 int positive(int value, const char* what) {
@@ -78,6 +87,8 @@ const char* toString(SolverStatus status) {
   switch (status) {
     case SolverStatus::ConvergedExpectedDecrease: return "converged (expected decrease)";
     case SolverStatus::ConvergedCostDecrease: return "converged (cost decrease)";
+    case SolverStatus::ConvergedCostStationary: return "converged (cost stationary)";
+    case SolverStatus::ConvergedControlStep: return "converged (control step)";
     case SolverStatus::IterationLimit: return "iteration limit";
     case SolverStatus::FailedInitialRollout: return "failed (initial rollout)";
     case SolverStatus::FailedLinearization: return "failed (linearization)";
@@ -88,7 +99,8 @@ const char* toString(SolverStatus status) {
 }
 
 bool converged(SolverStatus status) {
-  return status == SolverStatus::ConvergedExpectedDecrease || status == SolverStatus::ConvergedCostDecrease;
+  return status == SolverStatus::ConvergedExpectedDecrease || status == SolverStatus::ConvergedCostDecrease ||
+         status == SolverStatus::ConvergedCostStationary || status == SolverStatus::ConvergedControlStep;
 }
 
 bool failed(SolverStatus status) {
@@ -131,6 +143,7 @@ IlqrSolver::IlqrSolver(const ShootingProblem& problem, const SolverOptions& opti
   Ks_.assign(static_cast<std::size_t>(N_), Eigen::MatrixXd::Zero(nu_, ndx_));
   derivatives_.assign(static_cast<std::size_t>(N_), KnotDerivatives(ndx_, nu_));
   knotFailed_.assign(static_cast<std::size_t>(N_) + 1, 0);
+  knotReady_ = std::make_unique<std::atomic<int>[]>(static_cast<std::size_t>(N_) + 1);
   statistics_.resize(static_cast<std::size_t>(options_.maxIterations));
   for (IterationStatistics& s : statistics_) s.costParts = Eigen::VectorXd::Zero(parts_);
 }
@@ -206,7 +219,10 @@ void IlqrSolver::rollout(Trajectory& out, double alpha, bool feedback, int threa
 }
 
 int IlqrSolver::linearizeAll() {
-  auto task = [this](int n, int thread) {
+  for (int n = 0; n <= N_; ++n) knotReady_[n].store(0);
+  passNext_.store(N_);
+  auto task = [this](int i, int thread) {
+    const int n = N_ - i;  // the last knot first: the backward pass follows the linearization
     ProblemWorkspace& ws = *workspaces_[thread];
     bool ok;
     if (n < N_) {
@@ -216,11 +232,35 @@ int IlqrSolver::linearizeAll() {
       ok = problem_.linearizeTerminal(nominal_.xs[N_], ws, terminalDerivatives_) && terminalDerivatives_.allFinite();
     }
     knotFailed_[n] = ok ? 0 : 1;
+    knotReady_[n].store(ok ? 1 : 2);
+    advanceBackwardPass();
   };
   pool_.parallelFor(N_ + 1, task);
   int failures = 0;
   for (char f : knotFailed_) failures += f;
   return failures;
+}
+
+void IlqrSolver::advanceBackwardPass() {
+  // Whoever holds passBusy_ runs every step whose knot is ready; a thread that finds it taken
+  // leaves, and the holder looks again after releasing it, so no ready knot is left behind.
+  for (;;) {
+    if (passBusy_.exchange(true)) return;
+    int m = passNext_.load();
+    while (m >= 0 && knotReady_[m].load() == 1) {
+      if (m == N_) {
+        riccatiBegin(terminalDerivatives_, riccati_, pipelinedPass_);
+      } else if (!riccatiStep(m, derivatives_[m], mu_, riccati_, ks_[m], Ks_[m], pipelinedPass_)) {
+        m = -1;  // ended at a failed factorization (pipelinedPass_.failedKnot says where)
+        break;
+      }
+      --m;
+    }
+    if (m >= 0 && knotReady_[m].load() == 2) m = -2;  // a failed linearization stops the pass
+    passNext_.store(m);
+    passBusy_.store(false);
+    if (m < 0 || knotReady_[m].load() != 1) return;
+  }
 }
 
 int IlqrSolver::lineSearch(const RiccatiResult& model, IterationStatistics& stats) {
@@ -268,12 +308,24 @@ void IlqrSolver::finishIteration(IterationStatistics& stats) {
   if (callback_) callback_(stats);
 }
 
+SolverStatus IlqrSolver::stop(SolverStatus status, double value, double threshold) {
+  stopCriterion_ = {value, threshold};
+  return status_ = status;
+}
+
+double IlqrSolver::stationaryChange(int it) const {
+  const int window = options_.stationaryWindow;
+  if (it < window) return std::numeric_limits<double>::max();
+  return relative(statistics_[it - window].cost - statistics_[it].cost, statistics_[it].cost);
+}
+
 SolverStatus IlqrSolver::run(const Eigen::Ref<const Eigen::VectorXd>& x0, const WarmStart& guess, int iterationLimit) {
   require(x0.size() == nx_ && x0.allFinite(), "x0 has the wrong size or is not finite");
   const bool closedLoop = loadGuess(guess);
   x0_ = x0;
   iterationsDone_ = 0;
   hasBackup_ = false;
+  lastControlStep_ = -1.0;
 
   // Initial rollout (with the guess' feedback around its states, if any).
   const Clock::time_point rolloutStart = Clock::now();
@@ -287,7 +339,7 @@ SolverStatus IlqrSolver::run(const Eigen::Ref<const Eigen::VectorXd>& x0, const 
     for (int n = 0; n <= N_; ++n) nominal_.xs[n] = first.xs[std::min(n, lastValid)];
     nominal_.cost = std::numeric_limits<double>::infinity();
     nominal_.parts.setZero();
-    return status_ = SolverStatus::FailedInitialRollout;
+    return stop(SolverStatus::FailedInitialRollout);
   }
   std::swap(nominal_, first);
 
@@ -313,14 +365,14 @@ SolverStatus IlqrSolver::run(const Eigen::Ref<const Eigen::VectorXd>& x0, const 
         if (!hasBackup_) {
           stats.linearizationMs = msSince(start);
           finishIteration(stats);
-          return status_ = SolverStatus::FailedLinearization;
+          return stop(SolverStatus::FailedLinearization);
         }
         std::swap(nominal_, backup_);
         hasBackup_ = false;
         if (!increaseRegularization()) {
           stats.linearizationMs = msSince(start);
           finishIteration(stats);
-          return status_ = SolverStatus::FailedRegularization;
+          return stop(SolverStatus::FailedRegularization);
         }
         failures = linearizeAll();
       }
@@ -328,9 +380,16 @@ SolverStatus IlqrSolver::run(const Eigen::Ref<const Eigen::VectorXd>& x0, const 
       linearized = true;
     }
 
-    // 2. Backward pass, raising mu until Q_uu + mu I factorizes.
-    const Clock::time_point backwardStart = Clock::now();
-    RiccatiResult model = riccatiBackwardPass(derivatives_, terminalDerivatives_, mu_, riccati_, ks_, Ks_);
+    // 2. Backward pass (already run behind a fresh linearization), raising mu until Q_uu + mu I
+    // factorizes; backwardPassMs counts the passes run here.
+    RiccatiResult model = pipelinedPass_;
+    auto backwardPass = [&] {
+      const Clock::time_point start = Clock::now();
+      model = riccatiBackwardPass(derivatives_, terminalDerivatives_, mu_, riccati_, ks_, Ks_);
+      stats.backwardPassMs += msSince(start);
+    };
+    if (passNext_.load() != -1) backwardPass();
+    passNext_.store(-2);  // used: a reused linearization runs the pass again
     stats.regularization = mu_;
     while (!model.success) {
       ++stats.factorizationFailures;
@@ -339,19 +398,17 @@ SolverStatus IlqrSolver::run(const Eigen::Ref<const Eigen::VectorXd>& x0, const 
           ks_[n].setZero();
           Ks_[n].setZero();
         }
-        stats.backwardPassMs = msSince(backwardStart);
         finishIteration(stats);
-        return status_ = SolverStatus::FailedRegularization;
+        return stop(SolverStatus::FailedRegularization);
       }
-      model = riccatiBackwardPass(derivatives_, terminalDerivatives_, mu_, riccati_, ks_, Ks_);
+      backwardPass();
       stats.regularization = mu_;
     }
-    stats.backwardPassMs = msSince(backwardStart);
     stats.expectedFullStepDecrease = -model.modelChange(options_.maxStepSize);
-    if (mu_ <= options_.regularizationMin &&
-        -model.modelChange(1.0) <= options_.expectedDecreaseTolerance * std::abs(nominal_.cost)) {
+    const double relativeExpected = relative(-model.modelChange(1.0), nominal_.cost);
+    if (mu_ <= options_.regularizationMin && relativeExpected <= options_.expectedDecreaseTolerance) {
       finishIteration(stats);
-      return status_ = SolverStatus::ConvergedExpectedDecrease;
+      return stop(SolverStatus::ConvergedExpectedDecrease, relativeExpected, options_.expectedDecreaseTolerance);
     }
 
     // 3. Line search.
@@ -361,22 +418,34 @@ SolverStatus IlqrSolver::run(const Eigen::Ref<const Eigen::VectorXd>& x0, const 
     if (accepted < 0) {
       const bool raised = increaseRegularization();
       finishIteration(stats);
-      if (!raised)
-        return status_ = stats.rolloutFailures < stats.lineSearchTrials ? SolverStatus::Stalled
-                                                                        : SolverStatus::FailedRegularization;
+      if (!raised) {
+        if (stats.rolloutFailures == stats.lineSearchTrials) return stop(SolverStatus::FailedRegularization);
+        const double tolerance = options_.controlStepTolerance;
+        if (lastControlStep_ >= 0.0 && lastControlStep_ <= tolerance)
+          return stop(SolverStatus::ConvergedControlStep, lastControlStep_, tolerance);
+        return stop(SolverStatus::Stalled, std::max(lastControlStep_, 0.0), tolerance);
+      }
       continue;
     }
     std::swap(backup_, nominal_);
     std::swap(nominal_, trials_[accepted]);
     hasBackup_ = true;
     linearized = false;
+    for (int n = 0; n < N_; ++n) {
+      stats.controlStep = std::max(stats.controlStep, (nominal_.us[n] - backup_.us[n]).lpNorm<Eigen::Infinity>());
+      stats.controlMagnitude = std::max(stats.controlMagnitude, nominal_.us[n].lpNorm<Eigen::Infinity>());
+    }
+    lastControlStep_ = relative(stats.controlStep, stats.controlMagnitude);
     const bool firstTrial = stats.lineSearchTrials == 1;
     if (firstTrial) decreaseRegularization();
     finishIteration(stats);
-    if (firstTrial && stats.actualDecrease <= options_.costTolerance * std::abs(nominal_.cost))
-      return status_ = SolverStatus::ConvergedCostDecrease;
+    const double relativeDecrease = relative(stats.actualDecrease, nominal_.cost);
+    if (firstTrial && relativeDecrease <= options_.costTolerance)
+      return stop(SolverStatus::ConvergedCostDecrease, relativeDecrease, options_.costTolerance);
+    if (const double change = stationaryChange(it); change <= options_.stationaryTolerance)
+        return stop(SolverStatus::ConvergedCostStationary, change, options_.stationaryTolerance);
   }
-  return status_ = SolverStatus::IterationLimit;
+  return stop(SolverStatus::IterationLimit);
 }
 
 }  // namespace glissade

@@ -53,9 +53,9 @@ TEST_F(BenchCli, TinyHorizonWritesEveryField) {
     EXPECT_EQ(r.at("threads"), static_cast<int>(i) + 1);
     EXPECT_EQ(r.at("timed_iterations"), 1);
     EXPECT_TRUE(r.at("status").is_string());
-    for (const char* key : {"rollout_ms", "linearization_ms", "backward_pass_ms", "line_search_ms", "iteration_ms",
-                            "iteration_rate_hz"})
+    for (const char* key : {"rollout_ms", "linearization_ms", "line_search_ms", "iteration_ms", "iteration_rate_hz"})
       EXPECT_GT(r.at(key).get<double>(), 0.0) << key;
+    EXPECT_GE(r.at("backward_pass_ms").get<double>(), 0.0);  // 0 when the pass ran behind the linearization
     EXPECT_GE(r.at("line_search_trials").get<double>(), 1.0);
     const double parts = r.at("linearization_ms").get<double>() + r.at("backward_pass_ms").get<double>() +
                          r.at("line_search_ms").get<double>();

@@ -277,6 +277,9 @@ def scenario_key_cases():
         "regularization_min": [("zero", 0), ("negative", -1e-9)],
         "regularization_max": [("negative", -1), ("zero", 0)],
         "line_search_trials": [("zero", 0), ("big", 61)],
+        "stationary_window": [("zero", 0), ("big", 100001), ("fraction", 2.5)],
+        "stationary_tolerance": [("negative", -1e-7), ("big", 2), ("nan", Raw(".nan"))],
+        "control_step_tolerance": [("negative", -1), ("inf", Raw(".inf")), ("text", "small")],
     }.items():
         for id, v in cases:
             add("solver-%s-%s" % (k.replace("_", "-"), id), "solver." + k, v, "solver." + k)

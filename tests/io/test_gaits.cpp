@@ -22,7 +22,7 @@ int foot(const Model& m, const std::string& name) {
 TEST(Gaits, HintedTrotLiftsEveryFootTwiceInDiagonalPairsAndReachesItsTarget) {
   const Scenario s = testing::shippedScenario("hinted_trot");
   const OptimizationOutcome o = optimizeScenario(s);
-  ASSERT_FALSE(failed(o.status)) << toString(o.status);
+  ASSERT_TRUE(converged(o.status)) << toString(o.status);
   const Model& m = *s.model;
   const PlanMetrics& metrics = o.metrics;
   const double target = testing::stateReference(s.costs.terminal, "goal")[0] - s.x0[0];
@@ -45,7 +45,7 @@ TEST(Gaits, EmergingGaitReachesHalfAMetreAndBreaksContactWithoutHints) {
   const Scenario s = testing::shippedScenario("emerging_gait");
   ASSERT_FALSE(testing::hasTimeWindows(s.costs.running));  // no time-dependent terms
   const OptimizationOutcome o = optimizeScenario(s);
-  ASSERT_FALSE(failed(o.status)) << toString(o.status);
+  ASSERT_TRUE(converged(o.status)) << toString(o.status);
   EXPECT_LT(relativeError(o.metrics.baseDisplacement.x(), 0.5), 0.03) << o.metrics.baseDisplacement.transpose();
   int feetBreakingContact = 0;  // open (< 1% of the weight) with a gap above 5 mm
   for (int f = 0; f < s.model->ncontacts(); ++f) feetBreakingContact += o.metrics.liftOffCount[f] > 0;
@@ -60,7 +60,7 @@ TEST(Gaits, EmergingGaitReachesHalfAMetreAndBreaksContactWithoutHints) {
 TEST(Gaits, CommandedVelocityWithClearanceStepsWithoutItSkates) {
   const Scenario s = testing::shippedScenario("commanded_walk");
   const OptimizationOutcome o = optimizeScenario(s);
-  ASSERT_FALSE(failed(o.status)) << toString(o.status);
+  ASSERT_TRUE(converged(o.status)) << toString(o.status);
   const int from = static_cast<int>(std::lround(0.4 / s.stepper.dt));
   const double speed = (o.plan.q.back()[0] - o.plan.q[from][0]) / (s.horizon - 0.4);
   int stepping = 0;  // feet with a lift-off clearing 4 cm

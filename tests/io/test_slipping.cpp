@@ -15,7 +15,7 @@ using testing::relativeError;
 TEST(Slipping, TurnWithCheapTorquesIsAJump) {
   const Scenario s = testing::shippedScenario("turn_jump");
   const OptimizationOutcome o = optimizeScenario(s);
-  ASSERT_FALSE(failed(o.status)) << toString(o.status);
+  ASSERT_TRUE(converged(o.status)) << toString(o.status);
   EXPECT_LT(relativeError(o.metrics.baseYaw, 90.0), 0.05) << o.metrics.baseYaw;
   EXPECT_GE(o.metrics.longestFlight, 3);  // all four feet below 1% of the weight for >= 3 steps
   testing::expectPhysicallyConsistent(s, o);
@@ -37,7 +37,7 @@ TEST(Slipping, LockedHaaArcNeedsLoadedFeetToSlide) {
   ASSERT_EQ(m.nu(), 8);  // the four HAA joints are locked
   for (const std::string& j : m.jointNames()) EXPECT_EQ(j.find("HAA"), std::string::npos) << j;
   const OptimizationOutcome o = optimizeScenario(s);
-  ASSERT_FALSE(failed(o.status)) << toString(o.status);
+  ASSERT_TRUE(converged(o.status)) << toString(o.status);
   const Vec3 target = testing::stateReference(s.costs.terminal, "goal").head<3>() - s.x0.head<3>();
   const Vec3& d = o.metrics.baseDisplacement;
   EXPECT_LT(relativeError(d.x(), target.x()), 0.10) << d.transpose();
@@ -59,7 +59,7 @@ TEST(Slipping, SkatingOnLowFrictionSlidesTheLoadedFeet) {
   ASSERT_DOUBLE_EQ(s.stepper.contact.mu, 0.3);
   ASSERT_FALSE(testing::hasTimeWindows(s.costs.running));  // no gait hints
   const OptimizationOutcome o = optimizeScenario(s);
-  ASSERT_FALSE(failed(o.status)) << toString(o.status);
+  ASSERT_TRUE(converged(o.status)) << toString(o.status);
   const double target = testing::stateReference(s.costs.terminal, "goal")[0] - s.x0[0];
   EXPECT_LT(relativeError(o.metrics.baseDisplacement.x(), target), 0.05) << o.metrics.baseDisplacement.transpose();
   ASSERT_GT(o.metrics.loadedFootSteps, 0);

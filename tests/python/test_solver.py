@@ -28,7 +28,7 @@ def test_solver_on_the_scenario_problem_is_the_optimize_pipeline():
     assert [s["iteration"] for s in seen] == list(range(len(solver.iterations)))
     assert len(seen) == 4 or status.converged
     expected_keys = {"iteration", "cost", "cost_parts", "step", "regularization", "expected_full_step_decrease",
-                     "expected_decrease", "actual_decrease", "factorization_failures", "linearization_failures", "rollout_ms",
+                     "expected_decrease", "actual_decrease", "control_step", "control_magnitude", "factorization_failures", "linearization_failures", "rollout_ms",
                      "line_search_trials", "rollout_failures", "linearization_ms", "backward_pass_ms", "line_search_ms"}
     assert set(seen[0]) == expected_keys and set(seen[0]["cost_parts"]) == set(problem.cost_part_names)
     costs = [s["cost"] for s in seen]
@@ -38,6 +38,10 @@ def test_solver_on_the_scenario_problem_is_the_optimize_pipeline():
     assert solver.threads == 2
     assert solver.xs.shape == (problem.horizon + 1, problem.nx) and solver.us.shape == (problem.horizon, problem.nu)
     assert len(solver.Ks) == problem.horizon
+    criterion = solver.stop_criterion
+    assert set(criterion) == {"value", "threshold"}
+    if status.converged:  # the rule that fired measured at most its tolerance
+        assert 0 <= criterion["value"] <= criterion["threshold"]
 
     outcome = glissade.optimize_scenario(scenario, threads=1)  # other thread count, same result
     np.testing.assert_array_equal(outcome.controls, solver.us)
@@ -66,12 +70,14 @@ def test_solver_options():
     assert options.max_iterations > 0 and options.cost_tolerance > 0 and options.expected_decrease_tolerance > 0
     assert 0 < options.regularization_min <= options.regularization_initial <= options.regularization_max
     assert options.line_search_trials > 0 and options.threads >= 0
+    assert options.stationary_window > 0 and options.stationary_tolerance > 0 and options.control_step_tolerance > 0
     options.max_iterations = 3
     assert options.max_iterations == 3
     statuses = [glissade.SolverStatus.CONVERGED_EXPECTED_DECREASE, glissade.SolverStatus.CONVERGED_COST_DECREASE,
+                glissade.SolverStatus.CONVERGED_COST_STATIONARY, glissade.SolverStatus.CONVERGED_CONTROL_STEP,
                 glissade.SolverStatus.ITERATION_LIMIT, glissade.SolverStatus.FAILED_INITIAL_ROLLOUT,
                 glissade.SolverStatus.FAILED_LINEARIZATION, glissade.SolverStatus.STALLED,
                 glissade.SolverStatus.FAILED_REGULARIZATION]
-    assert [s.converged for s in statuses] == [True, True, False, False, False, False, False]
-    assert [s.failed for s in statuses] == [False, False, False, True, True, False, True]
+    assert [s.converged for s in statuses] == [True, True, True, True, False, False, False, False, False]
+    assert [s.failed for s in statuses] == [False, False, False, False, False, True, True, False, True]
     assert all(s.description for s in statuses)

@@ -21,6 +21,7 @@ using Eigen::VectorXd;
 using glissade::testing::AllocationCounter;
 using glissade::testing::DoubleWellProblem;
 using glissade::testing::FailingProblem;
+using glissade::testing::KinkProblem;
 using glissade::testing::PendulumProblem;
 using glissade::testing::RigidBodyProblem;
 
@@ -213,6 +214,41 @@ TEST(IlqrTest, ResultsAreBitIdenticalForAnyThreadCount) {
   }
 }
 
+TEST(IlqrTest, BackwardPassBehindTheLinearizationIsTheSerialPassBitForBit) {
+  // One iteration from zero controls: its gains come from the pass run behind the linearization
+  // of the rollout of the guess; the same pass run serially on that linearization must agree
+  // exactly, on any number of threads.
+  const LinearQuadraticProblem lq = LinearQuadraticProblem::random(6, 3, 40, 31);
+  const VectorXd x0 = VectorXd::Constant(6, 1.5);
+  const int N = lq.horizon();
+  std::vector<VectorXd> xs(N + 1, x0);
+  auto ws = lq.createWorkspace();
+  VectorXd parts = VectorXd::Zero(lq.costPartCount());
+  double cost = 0.0;
+  const VectorXd zero = VectorXd::Zero(3);
+  std::vector<KnotDerivatives> knots(N, KnotDerivatives(6, 3));
+  for (int n = 0; n < N; ++n) {
+    ASSERT_TRUE(lq.step(n, xs[n], zero, *ws, xs[n + 1], cost, parts));
+    ASSERT_TRUE(lq.linearize(n, xs[n], zero, *ws, knots[n]));
+  }
+  TerminalDerivatives terminal(6);
+  ASSERT_TRUE(lq.linearizeTerminal(xs[N], *ws, terminal));
+  RiccatiWorkspace riccati(6, 3);
+  std::vector<VectorXd> ks(N, VectorXd::Zero(3));
+  std::vector<MatrixXd> Ks(N, MatrixXd::Zero(3, 6));
+  const SolverOptions defaults;
+  ASSERT_TRUE(riccatiBackwardPass(knots, terminal, defaults.regularizationInitial, riccati, ks, Ks).success);
+  for (int threads : {1, 2, 3}) {
+    IlqrSolver solver(lq, withThreads(threads));
+    solver.iterate(x0, {});
+    EXPECT_EQ(solver.iterations()[0].backwardPassMs, 0.0);  // no pass ran after the linearization
+    for (int n = 0; n < N; ++n) {
+      EXPECT_EQ(maxAbs(solver.ks()[n], ks[n]), 0.0) << threads << " threads, knot " << n;
+      EXPECT_EQ(maxAbs(solver.Ks()[n], Ks[n]), 0.0) << threads << " threads, knot " << n;
+    }
+  }
+}
+
 // --- Numerical failure ------------------------------------------------------------------------
 
 class IlqrFailureTest : public ::testing::TestWithParam<bool> {
@@ -318,7 +354,7 @@ TEST(IlqrTest, StallsWhenNoValidTrialDecreasesTheCostEvenAtMaximumRegularization
   FailingProblem p(lq, kInf, kInf, false, /*invertGradient=*/true);
   IlqrSolver solver(p, withThreads(2));
   const SolverStatus status = solver.solve(x0);
-  EXPECT_EQ(status, SolverStatus::Stalled);
+  EXPECT_EQ(status, SolverStatus::Stalled);  // no step at all: nothing says the cost is stationary
   EXPECT_FALSE(failed(status));
   EXPECT_FALSE(converged(status));
   for (const IterationStatistics& it : solver.iterations()) {
@@ -331,6 +367,68 @@ TEST(IlqrTest, StallsWhenNoValidTrialDecreasesTheCostEvenAtMaximumRegularization
 }
 
 INSTANTIATE_TEST_SUITE_P(ReturnFalseOrSilentNaN, IlqrFailureTest, ::testing::Bool());
+
+// --- Stopping rules ---------------------------------------------------------------------------
+
+TEST(IlqrTest, EndsAsCostStationaryWhenTheCostStopsChangingOverTheWindow) {
+  // Half steps on an LQ problem: the distance to the exact optimum halves every iteration and the
+  // cost gap falls by 4, so the other rules are switched off and the window rule must end the solve.
+  const LinearQuadraticProblem lq = LinearQuadraticProblem::random(4, 2, 20, 21);
+  const VectorXd x0 = VectorXd::Constant(4, 2.0);
+  IlqrSolver exact(lq, withThreads(1));
+  ASSERT_TRUE(converged(exact.solve(x0)));
+  const double optimum = exact.cost();
+
+  SolverOptions o = withThreads(2);
+  o.maxStepSize = 0.5;
+  o.costTolerance = 0.0;
+  o.expectedDecreaseTolerance = 0.0;
+  IlqrSolver solver(lq, o);
+  ASSERT_EQ(solver.solve(x0), SolverStatus::ConvergedCostStationary);
+  const auto its = solver.iterations();
+  const int W = o.stationaryWindow;
+  ASSERT_GT(static_cast<int>(its.size()), W);
+  auto change = [&](std::size_t i) { return (its[i - W].cost - its[i].cost) / std::abs(its[i].cost); };
+  // It fired at the first iteration whose window change is within the tolerance, and reports it.
+  const std::size_t last = its.size() - 1;
+  EXPECT_LE(change(last), o.stationaryTolerance);
+  for (std::size_t i = W; i < last; ++i) EXPECT_GT(change(i), o.stationaryTolerance) << "iteration " << i;
+  EXPECT_DOUBLE_EQ(solver.stopCriterion().value, change(last));
+  EXPECT_EQ(solver.stopCriterion().threshold, o.stationaryTolerance);
+  for (const IterationStatistics& it : its) EXPECT_EQ(it.stepSize, 0.5);
+  // The cost is at the exact optimum up to the tolerance.
+  EXPECT_LE(solver.cost() - optimum, o.stationaryTolerance * std::abs(optimum));
+  EXPECT_GE(solver.cost(), optimum - 1e-12 * std::abs(optimum));
+}
+
+TEST(IlqrTest, NoDescentAfterANegligibleControlStepIsConvergenceAtTheKinkOfANonSmoothCost) {
+  KinkProblem p;
+  SolverOptions o = withThreads(2, 500);
+  o.stationaryWindow = 500;  // only the end of the regularization range can stop the solve
+  IlqrSolver solver(p, o);
+  const SolverStatus status = solver.solve(VectorXd::Zero(1));
+  ASSERT_EQ(status, SolverStatus::ConvergedControlStep) << toString(status);
+  EXPECT_TRUE(converged(status));
+  // The minimum is the kink u = target, cost 1/2 target^2.
+  EXPECT_NEAR(solver.us()[0][0], p.target, 1e-6);
+  EXPECT_NEAR(solver.cost(), 0.5 * p.target * p.target, 1e-6);
+  EXPECT_DOUBLE_EQ(solver.regularization(), o.regularizationMax);
+  // The criterion is the last accepted step relative to the largest control.
+  const IterationStatistics* lastStep = nullptr;
+  for (const IterationStatistics& it : solver.iterations())
+    if (it.stepSize > 0.0) lastStep = &it;
+  ASSERT_NE(lastStep, nullptr);
+  EXPECT_DOUBLE_EQ(solver.stopCriterion().value, lastStep->controlStep / lastStep->controlMagnitude);
+  EXPECT_LE(solver.stopCriterion().value, o.controlStepTolerance);
+  EXPECT_EQ(solver.iterations().back().stepSize, 0.0);
+
+  // The same end with a control-step tolerance below the last step is "stalled".
+  o.controlStepTolerance = 0.5 * solver.stopCriterion().value;
+  IlqrSolver strict(p, o);
+  EXPECT_EQ(strict.solve(VectorXd::Zero(1)), SolverStatus::Stalled);
+  EXPECT_EQ(strict.cost(), solver.cost());
+  expectFiniteOutputs(solver);
+}
 
 TEST(IlqrTest, IndefiniteHessianRaisesRegularizationThenConverges) {
   DoubleWellProblem p;
@@ -394,7 +492,9 @@ TEST(IlqrTest, RegularizationFollowsTheDocumentedSchedule) {
 
 TEST(IlqrTest, OwnSolutionAsWarmStartConvergesAtOnce) {
   PendulumProblem p;
-  IlqrSolver solver(p, withThreads(2));
+  SolverOptions o = withThreads(2);
+  o.stationaryTolerance = 0.0;  // converged by the strict rules (negligible decrease of a full step)
+  IlqrSolver solver(p, o);
   const VectorXd x0 = VectorXd::Zero(2);
   ASSERT_TRUE(converged(solver.solve(x0)));
   const double cost = solver.cost();
@@ -551,8 +651,14 @@ TEST(IlqrTest, StatisticsAndCallbackDescribeEveryIteration) {
   for (std::size_t i = 0; i < its.size(); ++i) {
     EXPECT_EQ(seen[i], static_cast<int>(i));
     EXPECT_EQ(its[i].iteration, static_cast<int>(i));
-    EXPECT_GE(its[i].linearizationMs, 0.0);
-    EXPECT_GT(its[i].backwardPassMs, 0.0);
+    // A fresh linearization has the backward pass run behind it (counted in its time); a reused
+    // one (after a rejected line search) runs the pass afterwards.
+    const bool fresh = i == 0 || its[i - 1].stepSize > 0.0;
+    EXPECT_GT(its[i].linearizationMs, fresh ? 0.0 : -1.0);
+    if (fresh)
+      EXPECT_EQ(its[i].backwardPassMs, 0.0) << i;
+    else
+      EXPECT_GT(its[i].backwardPassMs, 0.0) << i;
     EXPECT_NEAR(its[i].costParts.sum(), its[i].cost, 1e-12 * its[i].cost);
     if (its[i].stepSize > 0.0) {
       EXPECT_GE(its[i].actualDecrease, solver.options().armijo * its[i].expectedDecrease);
@@ -578,6 +684,9 @@ TEST(IlqrTest, RejectsInvalidOptionsAndInputs) {
   bad([](SolverOptions& o) { o.stepShrink = 1.0; });
   bad([](SolverOptions& o) { o.armijo = 1.0; });
   bad([](SolverOptions& o) { o.lineSearchMaxTrials = 0; });
+  bad([](SolverOptions& o) { o.stationaryWindow = 0; });
+  bad([](SolverOptions& o) { o.stationaryTolerance = -1e-7; });
+  bad([](SolverOptions& o) { o.controlStepTolerance = -1e-5; });
 
   IlqrSolver solver(p, withThreads(1));
   EXPECT_THROW(solver.solve(VectorXd::Zero(3)), std::invalid_argument);

@@ -188,21 +188,27 @@ bool RigidBodyProblem::linearizeTerminal(const ConstVectorRef& x, ProblemWorkspa
   return true;
 }
 
-// --- Double well ---------------------------------------------------------------------------------
+// --- Scalar problems ----------------------------------------------------------------------------
 
-std::unique_ptr<ProblemWorkspace> DoubleWellProblem::createWorkspace() const { return std::make_unique<NoWorkspace>(); }
+std::unique_ptr<ProblemWorkspace> ScalarProblem::createWorkspace() const { return std::make_unique<NoWorkspace>(); }
+
+bool ScalarProblem::terminalCost(const ConstVectorRef& x, ProblemWorkspace&, double& cost, VectorRef parts) const {
+  cost = 0.5 * x[0] * x[0];
+  parts[0] += cost;
+  return true;
+}
+
+bool ScalarProblem::linearizeTerminal(const ConstVectorRef& x, ProblemWorkspace&, TerminalDerivatives& out) const {
+  out.lx[0] = x[0];
+  out.lxx(0, 0) = 1.0;
+  return true;
+}
 
 bool DoubleWellProblem::step(int, const ConstVectorRef& x, const ConstVectorRef& u, ProblemWorkspace&, VectorRef xnext,
                              double& cost, VectorRef parts) const {
   const double uu = u[0] * u[0];
   xnext[0] = x[0] + 0.1 * u[0];
   cost = 0.25 * uu * uu - 0.5 * uu + 0.5 * x[0] * x[0];
-  parts[0] += cost;
-  return true;
-}
-
-bool DoubleWellProblem::terminalCost(const ConstVectorRef& x, ProblemWorkspace&, double& cost, VectorRef parts) const {
-  cost = 0.5 * x[0] * x[0];
   parts[0] += cost;
   return true;
 }
@@ -219,9 +225,23 @@ bool DoubleWellProblem::linearize(int, const ConstVectorRef& x, const ConstVecto
   return true;
 }
 
-bool DoubleWellProblem::linearizeTerminal(const ConstVectorRef& x, ProblemWorkspace&, TerminalDerivatives& out) const {
+bool KinkProblem::step(int, const ConstVectorRef& x, const ConstVectorRef& u, ProblemWorkspace&, VectorRef xnext,
+                       double& cost, VectorRef parts) const {
+  xnext[0] = x[0] + u[0];
+  cost = std::abs(u[0] - target) + 0.5 * x[0] * x[0];
+  parts[0] += cost;
+  return true;
+}
+
+bool KinkProblem::linearize(int, const ConstVectorRef& x, const ConstVectorRef& u, ProblemWorkspace&,
+                            KnotDerivatives& out) const {
+  out.A(0, 0) = 1.0;
+  out.B(0, 0) = 1.0;
   out.lx[0] = x[0];
+  out.lu[0] = u[0] > target ? 1.0 : -1.0;
   out.lxx(0, 0) = 1.0;
+  out.luu(0, 0) = 1.0;
+  out.lux(0, 0) = 0.0;
   return true;
 }
 
@@ -295,7 +315,7 @@ bool finiteDifferenceTerminal(const ShootingProblem& problem, const Eigen::Vecto
   Eigen::VectorXd xp(problem.nx()), xm(problem.nx()), e = Eigen::VectorXd::Zero(problem.ndx());
   bool ok = true;
   for (int i = 0; i < problem.ndx(); ++i) {
-    double cPlus, cMinus;
+    double cPlus = 0.0, cMinus = 0.0;
     e[i] = h;
     problem.integrate(x, e, xp);
     problem.integrate(x, -e, xm);

@@ -66,25 +66,45 @@ class RigidBodyProblem final : public ShootingProblem {
   static Eigen::VectorXd state(const Eigen::Quaterniond& q, const Eigen::Vector3d& omega);
 };
 
-/// Scalar integrator x+ = x + 0.1 u with the nonconvex cost 1/4 u^4 - 1/2 u^2 + 1/2 x^2 per knot
-/// and 1/2 x^2 at the end, linearized with the exact Hessian l_uu = 3 u^2 - 1 (negative near
-/// u = 0, so the first factorizations fail).
-class DoubleWellProblem final : public VectorSpaceProblem {
+/// The scalar problems below: x and u in R, one cost part "cost", the terminal cost 1/2 x^2.
+class ScalarProblem : public VectorSpaceProblem {
+ public:
+  int nx() const final { return 1; }
+  int nu() const final { return 1; }
+  int costPartCount() const final { return 1; }
+  std::string costPartName(int) const final { return "cost"; }
+  std::unique_ptr<ProblemWorkspace> createWorkspace() const final;
+  bool terminalCost(const ConstVectorRef& x, ProblemWorkspace& ws, double& cost, VectorRef parts) const final;
+  bool linearizeTerminal(const ConstVectorRef& x, ProblemWorkspace& ws, TerminalDerivatives& out) const final;
+};
+
+/// Scalar integrator x+ = x + 0.1 u with the nonconvex cost 1/4 u^4 - 1/2 u^2 + 1/2 x^2 per knot,
+/// linearized with the exact Hessian l_uu = 3 u^2 - 1 (negative near u = 0, so the first
+/// factorizations fail).
+class DoubleWellProblem final : public ScalarProblem {
  public:
   int N = 5;
 
-  int nx() const override { return 1; }
-  int nu() const override { return 1; }
   int horizon() const override { return N; }
-  int costPartCount() const override { return 1; }
-  std::string costPartName(int) const override { return "cost"; }
-  std::unique_ptr<ProblemWorkspace> createWorkspace() const override;
   bool step(int n, const ConstVectorRef& x, const ConstVectorRef& u, ProblemWorkspace& ws, VectorRef xnext,
             double& cost, VectorRef parts) const override;
-  bool terminalCost(const ConstVectorRef& x, ProblemWorkspace& ws, double& cost, VectorRef parts) const override;
   bool linearize(int n, const ConstVectorRef& x, const ConstVectorRef& u, ProblemWorkspace& ws,
                  KnotDerivatives& out) const override;
-  bool linearizeTerminal(const ConstVectorRef& x, ProblemWorkspace& ws, TerminalDerivatives& out) const override;
+};
+
+/// Scalar integrator x+ = x + u over one knot with the non-smooth cost |u - target| + 1/2 x^2,
+/// linearized with the subgradient sign(u - target) and a unit l_uu: the model overshoots the
+/// kink, so the accepted steps shrink towards it until none decreases the cost at any
+/// regularization (a minimum of a non-smooth cost, where iLQR's steps stop moving).
+class KinkProblem final : public ScalarProblem {
+ public:
+  double target = 0.3;
+
+  int horizon() const override { return 1; }
+  bool step(int n, const ConstVectorRef& x, const ConstVectorRef& u, ProblemWorkspace& ws, VectorRef xnext,
+            double& cost, VectorRef parts) const override;
+  bool linearize(int n, const ConstVectorRef& x, const ConstVectorRef& u, ProblemWorkspace& ws,
+                 KnotDerivatives& out) const override;
 };
 
 /// Wraps a problem and makes it fail numerically for large controls: step() fails when

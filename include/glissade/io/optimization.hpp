@@ -27,6 +27,7 @@ struct OptimizeOptions {
 
 struct OptimizationOutcome {
   SolverStatus status = SolverStatus::IterationLimit;
+  StopCriterion stopCriterion;  ///< what the rule that ended the solve measured
   double initialCost = 0.0;
   double finalCost = 0.0;
   Eigen::VectorXd costParts;

@@ -44,7 +44,8 @@
 //     Time windows are in absolute time (knot n at t0 + n dt; t0 = 0 offline, advanced by the MPC).
 //     Term names are unique within the running and within the terminal costs.
 //   solver: {max_iterations, threads, cost_tolerance, expected_decrease_tolerance,
-//            regularization_initial, regularization_min, regularization_max, line_search_trials}
+//            regularization_initial, regularization_min, regularization_max, line_search_trials,
+//            stationary_window, stationary_tolerance, control_step_tolerance}   (solver/ilqr.hpp)
 //   mpc:                                 # optional: receding-horizon settings (glissade mpc, mpc/mpc.hpp)
 //     update_period: 0.01                # [s] between solver updates, a multiple of dt and of 1/plant_rate, <= 10 s
 //     plant_rate: 400                    # [Hz] control rate of the simulated robot, in [1, 1e5]

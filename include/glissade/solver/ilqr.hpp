@@ -4,7 +4,11 @@
 // One iteration, from the nominal trajectory (xbar, ubar) that is a rollout of ubar from x_0:
 //  1. linearize every knot at (xbar_n, ubar_n), in parallel (skipped when the nominal did not change);
 //  2. Riccati backward pass (riccati.hpp) with regularization mu on Q_uu, giving k_n, K_n and the
-//     model change DeltaJ(alpha) = alpha g + 1/2 alpha^2 c;
+//     model change DeltaJ(alpha) = alpha g + 1/2 alpha^2 c. The pass runs behind the linearization:
+//     knots are linearized from the last to the first, and the thread that finishes a knot runs
+//     the pass's steps that have become possible (one thread at a time, in knot order), so on
+//     several threads the serial pass overlaps the parallel linearization; a repeated pass (a
+//     larger mu, a reused linearization) runs after it as a whole;
 //  3. backtracking line search over alpha_j = maxStepSize * stepShrink^j, j < lineSearchMaxTrials,
 //     each trial a closed-loop rollout from x_0:
 //        u_n = ubar_n + alpha k_n + K_n (x_n (-) xbar_n),   x_{n+1} = f_n(x_n, u_n),
@@ -21,18 +25,30 @@
 //    trajectory fails (that step is undone);
 //  - decrease  mu <- max(mu / factor, regularizationMin) after accepting the first trial alpha_0;
 //    shorter accepted steps leave mu unchanged;
-//  - an increase requested with mu already at regularizationMax ends the solve: Stalled when the
-//    line search found only valid trials that do not decrease the cost (a local minimum up to the
-//    non-smoothness of contact dynamics: the quadratic model no longer predicts the cost), else
-//    FailedRegularization.
+//  - an increase requested with mu already at regularizationMax ends the solve: after a line
+//    search whose valid trials do not decrease the cost, as ConvergedControlStep or Stalled (the
+//    rules below); when every trial and pass failed numerically, as FailedRegularization.
 //
-// Stopping rules, checked in this order within an iteration:
+// Stopping rules, checked in this order within an iteration (J relative to |J|, controls relative
+// to the largest |u| of the trajectory, so that the tolerances need no units):
 //  - ConvergedExpectedDecrease: -DeltaJ(1) <= expectedDecreaseTolerance * |J| right after a
 //    backward pass with mu <= regularizationMin (a heavily regularized step is small without the
 //    trajectory being optimal, so it does not count); no step is taken;
 //  - ConvergedCostDecrease: the first trial alpha_0 was accepted and decreased J by at most
 //    costTolerance * |J|;
+//  - ConvergedCostStationary: after an accepted step in iteration i >= stationaryWindow, the
+//    cost fell by at most stationaryTolerance * |J| over the last stationaryWindow iterations:
+//    J_(i - window) - J_i <= stationaryTolerance * |J_i| (iterations without an accepted step are
+//    part of the window, but only an accepted step ends a solve this way: a run of rejected line
+//    searches raises mu and ends by the next rule);
+//  - at the end of the regularization range (no trial accepted with mu at regularizationMax):
+//    ConvergedControlStep when the last accepted step of the solve moved no control by more than
+//    controlStepTolerance * max_n |u_n|_inf: the trajectory has stopped moving and no step of the
+//    model decreases the cost at any regularization up to the maximum (a local minimum up to the
+//    non-smoothness of contact dynamics); Stalled when the last accepted step was larger (the
+//    cost is not stationary, yet nothing decreases it) or there was none;
 //  - IterationLimit after maxIterations iterations (after 1 for iterate()).
+// stopCriterion() gives the measured quantity of the rule that ended the solve and its threshold.
 //
 // Numerical failure never reaches an output: a trial that fails (the problem returns false, or
 // any state or cost is not finite) is rejected like a trial that increases the cost and counted;
@@ -49,6 +65,7 @@
 // Memory: everything is sized by the constructor (including the statistics of maxIterations
 // iterations and one problem workspace per thread); solve() and iterate() do not allocate and
 // start no threads, provided the problem's methods do not allocate.
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <span>
@@ -70,6 +87,9 @@ struct SolverOptions {
   double regularizationInitial = 1e-9;       ///< [0, inf): mu at the start of solve()
   double regularizationMin = 1e-9;           ///< (0, regularizationMax]
   double regularizationMax = 1e9;            ///< [regularizationMin, inf)
+  int stationaryWindow = 10;                 ///< [1, inf): iterations, see ConvergedCostStationary
+  double stationaryTolerance = 1e-7;         ///< [0, inf): relative, see ConvergedCostStationary
+  double controlStepTolerance = 1e-5;        ///< [0, inf): relative, see ConvergedControlStep
   double regularizationFactor = 10.0;        ///< (1, inf): multiplier of an increase / divisor of a decrease
   double maxStepSize = 1.0;                  ///< (0, 1]: alpha_0, the first line-search trial
   double stepShrink = 0.5;                   ///< (0, 1): alpha_{j+1} = stepShrink * alpha_j
@@ -81,10 +101,12 @@ struct SolverOptions {
 enum class SolverStatus {
   ConvergedExpectedDecrease,  ///< the model predicted a negligible decrease
   ConvergedCostDecrease,      ///< an accepted first trial gave a negligible decrease
+  ConvergedCostStationary,    ///< the cost changed negligibly over the stationarity window
+  ConvergedControlStep,       ///< no descent at regularizationMax after a negligible control step
   IterationLimit,             ///< maxIterations done (iterate(): its one iteration done)
   FailedInitialRollout,       ///< the rollout of the initial guess from x_0 failed
   FailedLinearization,        ///< the linearization failed with no earlier trajectory to return to
-  Stalled,                    ///< no valid trial decreases J even at regularizationMax (not a failure)
+  Stalled,                    ///< no descent at regularizationMax after a non-negligible step (not a failure)
   FailedRegularization,       ///< mu would exceed regularizationMax after numerical failures
 };
 
@@ -102,13 +124,15 @@ struct IterationStatistics {
   double expectedFullStepDecrease = 0.0;  ///< -DeltaJ(alpha_0)
   double expectedDecrease = 0.0;          ///< -DeltaJ(alpha) of the accepted trial (0 if none)
   double actualDecrease = 0.0;            ///< J before - J after the accepted trial (0 if none)
+  double controlStep = 0.0;               ///< max_n |u_n(after) - u_n(before)|_inf of the accepted step (0 if none)
+  double controlMagnitude = 0.0;          ///< max_n |u_n|_inf after the accepted step (0 if none)
   int lineSearchTrials = 0;               ///< trials of the sequential rule, including the accepted one
   int rolloutFailures = 0;                ///< among those, trials that failed numerically
   int factorizationFailures = 0;          ///< backward passes repeated with a larger mu
   int linearizationFailures = 0;          ///< knots whose linearization failed (the previous step was undone)
   double rolloutMs = 0.0;                 ///< rollout of the initial guess (iteration 0 only)
-  double linearizationMs = 0.0;
-  double backwardPassMs = 0.0;
+  double linearizationMs = 0.0;          ///< including the backward-pass steps run behind the linearization
+  double backwardPassMs = 0.0;           ///< the backward pass after the linearization (0 when it ran behind it)
   double lineSearchMs = 0.0;
 };
 
@@ -122,6 +146,14 @@ struct WarmStart {
   /// plan when x_0 differs from xs_0 (MPC); without them it is open-loop.
   std::span<const Eigen::VectorXd> xs = {};
   std::span<const Eigen::MatrixXd> Ks = {};
+};
+
+/// What the rule that ended a solve measured, in the units of its tolerance: the relative expected
+/// decrease, cost decrease, cost change over the window or control step; both 0 for the statuses
+/// that have no tolerance (IterationLimit, failures). Stalled reports the last control step.
+struct StopCriterion {
+  double value = 0.0;
+  double threshold = 0.0;
 };
 
 using IterationCallback = std::function<void(const IterationStatistics&)>;
@@ -147,6 +179,7 @@ class IlqrSolver {
 
   // --- Result of the last solve() / iterate() -------------------------------------------------
   SolverStatus status() const { return status_; }
+  StopCriterion stopCriterion() const { return stopCriterion_; }
   std::span<const Eigen::VectorXd> xs() const { return nominal_.xs; }  ///< N + 1 states
   std::span<const Eigen::VectorXd> us() const { return nominal_.us; }  ///< N controls
   /// Feedforward and feedback terms of the last backward pass: the policy
@@ -182,13 +215,20 @@ class IlqrSolver {
   bool loadGuess(const WarmStart& guess);
   /// Rollout from x0_ under u = ubar + alpha k + K (x (-) xbar) (feedback) or u = ubar, into `out`.
   void rollout(Trajectory& out, double alpha, bool feedback, int thread, Eigen::VectorXd& dx) const;
-  /// Linearizes every knot of the nominal; returns the number of knots that failed.
+  /// Linearizes every knot of the nominal, the last first, and runs the backward pass with mu_
+  /// behind it (pipelinedPass_); returns the number of knots that failed.
   int linearizeAll();
+  /// Runs the backward-pass steps whose knots are linearized, on whichever thread gets there first.
+  void advanceBackwardPass();
   /// Index of the accepted trial slot (-1 if none); fills the line-search statistics.
   int lineSearch(const RiccatiResult& model, IterationStatistics& stats);
   bool increaseRegularization();
   void decreaseRegularization();
   void finishIteration(IterationStatistics& stats);
+  /// Ends the run with `status`, recording what its rule measured.
+  SolverStatus stop(SolverStatus status, double value = 0.0, double threshold = 0.0);
+  /// Relative cost decrease over the stationarity window ending at iteration `it` (max() before it fills).
+  double stationaryChange(int it) const;
 
   const ShootingProblem& problem_;
   const SolverOptions options_;
@@ -209,11 +249,20 @@ class IlqrSolver {
   TerminalDerivatives terminalDerivatives_;
   std::vector<char> knotFailed_;  // N + 1 flags (char, not bool: written concurrently)
   RiccatiWorkspace riccati_;
+  // The backward pass pipelined with the linearization: knotReady_[n] is 0 (pending), 1
+  // (linearized) or 2 (failed); passNext_ the next knot of the pass (N: its start from the
+  // terminal model), -1 when it finished, -2 when it stopped; passBusy_ guards the pass.
+  std::unique_ptr<std::atomic<int>[]> knotReady_;
+  std::atomic<int> passNext_{-2};
+  std::atomic<bool> passBusy_{false};
+  RiccatiResult pipelinedPass_;
 
   std::vector<IterationStatistics> statistics_;
   int iterationsDone_ = 0;
   double initialCost_ = 0.0;
   SolverStatus status_ = SolverStatus::IterationLimit;
+  StopCriterion stopCriterion_;
+  double lastControlStep_ = 0.0;  // relative control step of the last accepted step of the run (-1: none)
   double mu_;
   IterationCallback callback_;
 };

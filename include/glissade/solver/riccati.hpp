@@ -10,6 +10,7 @@
 // and the value function of the policy du = k + K dx under the (unregularized) quadratic model:
 //   V_x  = Q_x  + K^T (Q_u + Q_uu k) + Q_ux^T k
 //   V_xx = Q_xx + K^T Q_uu K + K^T Q_ux + Q_ux^T K = Q_xx + (2 Q_ux + Q_uu K)^T K
+//        = Q_xx + (Q_ux - mu K)^T K     (as (Q_uu + mu I) K = -Q_ux: no product with Q_uu)
 // (both terms of the last form are symmetric for K of this form; only the lower triangle is formed).
 // The model's change of cost along du = alpha k + K dx, dx_0 = 0, is
 //   DeltaJ(alpha) = alpha g + 1/2 alpha^2 c,   g = sum_n k_n^T Q_u,n,   c = sum_n k_n^T Q_uu,n k_n,
@@ -39,7 +40,7 @@ struct RiccatiWorkspace {
   Eigen::MatrixXd factor;            ///< nu x nu Cholesky factor L of Q_uu + mu I (lower)
   Eigen::MatrixXd factorInverse;     ///< L^-1
   Eigen::MatrixXd QuuInverse;        ///< (Q_uu + mu I)^-1 = L^-T L^-1
-  Eigen::MatrixXd W;                 ///< nu x ndx: 2 Q_ux + Q_uu K
+  Eigen::MatrixXd W;                 ///< nu x ndx: 2 Q_ux + Q_uu K = Q_ux - mu K
 };
 
 struct RiccatiResult {
@@ -53,9 +54,18 @@ struct RiccatiResult {
 };
 
 /// knots: N linearizations; ks: N vectors (nu), Ks: N matrices (nu x ndx), all presized.
-/// regularization: mu >= 0.
+/// regularization: mu >= 0. The same as riccatiBegin and riccatiStep for n = N-1 .. 0.
 RiccatiResult riccatiBackwardPass(std::span<const KnotDerivatives> knots, const TerminalDerivatives& terminal,
                                   double regularization, RiccatiWorkspace& ws, std::span<Eigen::VectorXd> ks,
                                   std::span<Eigen::MatrixXd> Ks);
+
+/// The pass knot by knot (the solver runs it while later knots are still being linearized):
+/// riccatiBegin starts from V_N (and resets `result`), then riccatiStep(n, ...) for n = N-1 down to
+/// 0 in order, each with knot n's derivatives; a step whose factorization fails sets k, K to zero,
+/// result.failedKnot = n and returns false (the pass must then stop); the step of knot 0 sets
+/// result.success. Steps of one pass must run one at a time, in that order (any thread).
+void riccatiBegin(const TerminalDerivatives& terminal, RiccatiWorkspace& ws, RiccatiResult& result);
+bool riccatiStep(int n, const KnotDerivatives& knot, double regularization, RiccatiWorkspace& ws, Eigen::VectorXd& k,
+                 Eigen::MatrixXd& K, RiccatiResult& result);
 
 }  // namespace glissade
