@@ -142,7 +142,6 @@ IlqrSolver::IlqrSolver(const ShootingProblem& problem, const SolverOptions& opti
   ks_.assign(static_cast<std::size_t>(N_), Eigen::VectorXd::Zero(nu_));
   Ks_.assign(static_cast<std::size_t>(N_), Eigen::MatrixXd::Zero(nu_, ndx_));
   derivatives_.assign(static_cast<std::size_t>(N_), KnotDerivatives(ndx_, nu_));
-  knotFailed_.assign(static_cast<std::size_t>(N_) + 1, 0);
   knotReady_ = std::make_unique<std::atomic<int>[]>(static_cast<std::size_t>(N_) + 1);
   statistics_.resize(static_cast<std::size_t>(options_.maxIterations));
   for (IterationStatistics& s : statistics_) s.costParts = Eigen::VectorXd::Zero(parts_);
@@ -231,13 +230,12 @@ int IlqrSolver::linearizeAll() {
     } else {
       ok = problem_.linearizeTerminal(nominal_.xs[N_], ws, terminalDerivatives_) && terminalDerivatives_.allFinite();
     }
-    knotFailed_[n] = ok ? 0 : 1;
     knotReady_[n].store(ok ? 1 : 2);
     advanceBackwardPass();
   };
   pool_.parallelFor(N_ + 1, task);
   int failures = 0;
-  for (char f : knotFailed_) failures += f;
+  for (int n = 0; n <= N_; ++n) failures += knotReady_[n].load() == 2;
   return failures;
 }
 
@@ -443,7 +441,7 @@ SolverStatus IlqrSolver::run(const Eigen::Ref<const Eigen::VectorXd>& x0, const 
     if (firstTrial && relativeDecrease <= options_.costTolerance)
       return stop(SolverStatus::ConvergedCostDecrease, relativeDecrease, options_.costTolerance);
     if (const double change = stationaryChange(it); change <= options_.stationaryTolerance)
-        return stop(SolverStatus::ConvergedCostStationary, change, options_.stationaryTolerance);
+      return stop(SolverStatus::ConvergedCostStationary, change, options_.stationaryTolerance);
   }
   return stop(SolverStatus::IterationLimit);
 }

@@ -247,11 +247,11 @@ class IlqrSolver {
   std::vector<Eigen::MatrixXd> Ks_;
   std::vector<KnotDerivatives> derivatives_;
   TerminalDerivatives terminalDerivatives_;
-  std::vector<char> knotFailed_;  // N + 1 flags (char, not bool: written concurrently)
   RiccatiWorkspace riccati_;
-  // The backward pass pipelined with the linearization: knotReady_[n] is 0 (pending), 1
-  // (linearized) or 2 (failed); passNext_ the next knot of the pass (N: its start from the
-  // terminal model), -1 when it finished, -2 when it stopped; passBusy_ guards the pass.
+  // The linearization and the backward pass behind it: knotReady_[n] is 0 (pending), 1
+  // (linearized) or 2 (failed; linearizeAll counts these); passNext_ the next knot of the pass
+  // (N: its start from the terminal model), -1 when it ended, -2 when it stopped at a failed
+  // linearization or was used; passBusy_ guards the pass.
   std::unique_ptr<std::atomic<int>[]> knotReady_;
   std::atomic<int> passNext_{-2};
   std::atomic<bool> passBusy_{false};
