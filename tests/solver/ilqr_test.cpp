@@ -654,11 +654,13 @@ TEST(IlqrTest, StatisticsAndCallbackDescribeEveryIteration) {
     // A fresh linearization has the backward pass run behind it (counted in its time); a reused
     // one (after a rejected line search) runs the pass afterwards.
     const bool fresh = i == 0 || its[i - 1].stepSize > 0.0;
-    EXPECT_GT(its[i].linearizationMs, fresh ? 0.0 : -1.0);
-    if (fresh)
+    if (fresh) {
+      EXPECT_GT(its[i].linearizationMs, 0.0) << i;
       EXPECT_EQ(its[i].backwardPassMs, 0.0) << i;
-    else
+    } else {
+      EXPECT_EQ(its[i].linearizationMs, 0.0) << i;
       EXPECT_GT(its[i].backwardPassMs, 0.0) << i;
+    }
     EXPECT_NEAR(its[i].costParts.sum(), its[i].cost, 1e-12 * its[i].cost);
     if (its[i].stepSize > 0.0) {
       EXPECT_GE(its[i].actualDecrease, solver.options().armijo * its[i].expectedDecrease);
