@@ -1,6 +1,8 @@
-// glissade track PLAN.json [--engine mujoco|internal] [--rate HZ] [--gains FILE] [--loops K]
-//                          [--metric auto|displacement|yaw] [--robot ROBOT.yaml] --out DIR
-// A plan executed open loop by the paper's tracking controller (sim/tracking.hpp, docs/tracking.md).
+// glissade track PLAN.json [--engine mujoco|internal] [--rate HZ] [--feedback joint_pd|policy]
+//                          [--gains FILE] [--loops K] [--metric auto|displacement|yaw]
+//                          [--robot ROBOT.yaml] --out DIR
+// A plan executed by the paper's tracking controller or with the optimizer's feedback policy
+// (sim/tracking.hpp, docs/tracking.md).
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -22,7 +24,7 @@ namespace {
 
 struct TrackArguments {
   std::string plan, out, gains, robot;
-  std::string engine = "mujoco", metric = "auto";
+  std::string engine = "mujoco", metric = "auto", feedback = "joint_pd";
   double rate = 400.0;
   int loops = 1;
   bool quiet = false, writeFailed = false;
@@ -38,9 +40,9 @@ std::string robotFile(const TrackArguments& args, const LoadedPlan& loaded) {
 
 void print(const Model& model, const TrackingReport& r, const std::string& scenario) {
   const TaskReport& t = r.task;
-  std::printf("track %s (%s): engine %s, %.0f Hz control, %.3g ms step, %d loop%s%s\n", scenario.c_str(),
-              model.name().c_str(), toString(r.engine), r.controlRate, 1e3 * r.timestep, r.loops, r.loops == 1 ? "" : "s",
-              r.completed ? "" : " (stopped early)");
+  std::printf("track %s (%s): engine %s, feedback %s, %.0f Hz control, %.3g ms step, %d loop%s%s\n",
+              scenario.c_str(), model.name().c_str(), toString(r.engine), toString(r.feedback), r.controlRate,
+              1e3 * r.timestep, r.loops, r.loops == 1 ? "" : "s", r.completed ? "" : " (stopped early)");
   const bool yaw = t.metric == TaskMetric::Yaw;
   std::printf("task: %s planned %.4g %s, executed %.4g %s, relative error ", yaw ? "turned angle" : "forward displacement",
               t.planned, yaw ? "deg" : "m", t.executed, yaw ? "deg" : "m");
@@ -86,6 +88,11 @@ Command addTrack(CLI::App& app) {
   CLI::Option* rate = sub->add_option("--rate", args->rate, "control rate [Hz] of the mujoco engine, a multiple of 1/dt")
                           ->check(numberIn(1.0, kMaxPlantRate))
                           ->capture_default_str();
+  sub->add_option("--feedback", args->feedback,
+                  "joint_pd (the paper's controller: planned torques and a joint PD) or policy (the optimizer's "
+                  "time-varying feedback gains of the plan on the whole state)")
+      ->check(CLI::IsMember({"joint_pd", "policy"}))
+      ->capture_default_str();
   sub->add_option("--gains", args->gains,
                   "joint PD gains (YAML: kp, kd); default derived from the robot's lightest joint and the control rate "
                   "(docs/tracking.md)")
@@ -125,6 +132,15 @@ Command addTrack(CLI::App& app) {
             if (const std::string problem = simulatedWorkProblem(simulated, trackingControlRate(options, loaded.plan.dt));
                 !problem.empty())
               throw InputError("", options.loops > 1 ? "--loops" : "--rate", problem);
+            if (args->feedback == "policy") {
+              options.feedback = TrackingFeedback::Policy;
+              if (!args->gains.empty())
+                throw InputError("", "--gains", "no joint gains with --feedback policy (the plan's gains are used)");
+              if (loaded.plan.feedback.empty())
+                throw InputError(args->plan, "feedback",
+                                 "the optimizer's feedback gains for --feedback policy (glissade optimize writes "
+                                 "them into plan.json; an executed trajectory has none)");
+            }
             if (!args->gains.empty())
               options.gains = loadTrackingGains(args->gains, model, trackingControlRate(options, loaded.plan.dt));
             TrackingReport report;

@@ -51,7 +51,8 @@ py::dict partsOf(const OptimizationOutcome& o) {
 void bindIo(py::module_& m) {
   py::enum_<InitialGuess>(m, "InitialGuess")
       .value("ZERO", InitialGuess::Zero)
-      .value("GRAVITY_COMPENSATION", InitialGuess::GravityCompensation);
+      .value("GRAVITY_COMPENSATION", InitialGuess::GravityCompensation)
+      .value("BALANCE", InitialGuess::Balance);
 
   py::class_<Scenario>(m, "Scenario", "Everything one optimization needs (include/glissade/io/scenario.hpp).")
       .def_static("build", [](std::shared_ptr<Model> model, const ScenarioCosts& costs, double horizon,
@@ -137,6 +138,16 @@ void bindIo(py::module_& m) {
       }, "(N, nc, 3) ground normals")
       .def_property_readonly("gaps", [](const Plan& p) { return stackRows(p.gaps); },
                              "(N, nc) [m] at the half steps")
+      .def_property_readonly("feedback", [](const Plan& p) {
+        const py::ssize_t rows = p.feedback.empty() ? 0 : p.feedback.front().rows();
+        const py::ssize_t cols = p.feedback.empty() ? 0 : p.feedback.front().cols();
+        py::array_t<double> out({static_cast<py::ssize_t>(p.feedback.size()), rows, cols});
+        auto a = out.mutable_unchecked<3>();
+        for (std::size_t n = 0; n < p.feedback.size(); ++n)
+          for (py::ssize_t i = 0; i < rows; ++i)
+            for (py::ssize_t k = 0; k < cols; ++k) a(n, i, k) = p.feedback[n](i, k);
+        return out;
+      }, "(N, nu, 2 nv) the optimizer's feedback gains on the applied torque; (0, 0, 0) when the plan has none")
       .def_property_readonly("modes", &modesOf, "N lists of 'open' | 'stick' | 'slip'")
       .def_property_readonly("status", [](const Plan& p) { return p.status; })
       .def_property_readonly("contact", [](const Plan& p) { return p.contact; }, "the contact model of the plan")

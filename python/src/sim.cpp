@@ -14,6 +14,10 @@ void bindSim(py::module_& m) {
       .value("MUJOCO", TrackingEngine::Mujoco)
       .value("INTERNAL", TrackingEngine::Internal);
 
+  py::enum_<TrackingFeedback>(m, "TrackingFeedback")
+      .value("JOINT_PD", TrackingFeedback::JointPd)
+      .value("POLICY", TrackingFeedback::Policy);
+
   py::class_<ErrorStatistics>(m, "ErrorStatistics", "Statistics of an error over the samples of an execution (sim/tracking_metrics.hpp).")
       .def_readonly("samples", &ErrorStatistics::samples)
       .def_readonly("mean", &ErrorStatistics::mean)
@@ -27,6 +31,8 @@ void bindSim(py::module_& m) {
       .def_readwrite("engine", &TrackingOptions::engine)
       .def_readwrite("rate", &TrackingOptions::rate, "control rate of the mujoco engine [Hz]")
       .def_readwrite("loops", &TrackingOptions::loops)
+      .def_readwrite("feedback", &TrackingOptions::feedback,
+                     "JOINT_PD (planned torques and a joint PD) or POLICY (the plan's feedback gains)")
       .def_property("kp", [](const TrackingOptions& o) { return o.gains.kp; },
                     [](TrackingOptions& o, const Eigen::VectorXd& kp) { o.gains.kp = kp; }, "(nu,) [N m/rad]; empty: the default")
       .def_property("kd", [](const TrackingOptions& o) { return o.gains.kd; },
@@ -45,13 +51,16 @@ void bindSim(py::module_& m) {
 
   m.def("track_plan", [](const Model& model, const Plan& plan, const TrackingOptions& options) {
     checkPlanFits(model, plan, "plan");
+    if (options.feedback == TrackingFeedback::Policy && plan.feedback.empty())
+      throw InputError("plan", "feedback", "the optimizer's feedback gains for TrackingFeedback.POLICY");
     const double simulated = plan.dt * plan.knots() * options.loops;
     if (const std::string problem = simulatedWorkProblem(simulated, trackingControlRate(options, plan.dt)); !problem.empty())
       throw InputError("", "options.loops", problem);
     py::gil_scoped_release release;
     return trackPlan(model, plan, options);
   }, py::arg("model"), py::arg("plan"), py::arg("options") = TrackingOptions{},
-     "Executes a plan open loop with the tracking controller (MuJoCo by default). Releases the GIL.");
+     "Executes a plan with the tracking controller or the plan's feedback policy (MuJoCo by default). "
+     "Releases the GIL.");
 
   py::class_<MpcRunOptions>(m, "MpcRunOptions", "The receding-horizon loop (mpc/mpc_simulation.hpp).")
       .def(py::init<>())

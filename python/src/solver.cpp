@@ -2,6 +2,8 @@
 // the per-iteration callback takes it back.
 #include "bindings.hpp"
 
+#include <cmath>
+
 #include "glissade/solver/ilqr.hpp"
 
 namespace glissade::python {
@@ -90,7 +92,9 @@ void bindSolver(py::module_& m) {
       .def_readwrite("stationary_tolerance", &SolverOptions::stationaryTolerance,
                      "relative cost change over the window that ends a solve as converged")
       .def_readwrite("control_step_tolerance", &SolverOptions::controlStepTolerance,
-                     "relative control step below which no descent at maximum regularization is convergence");
+                     "relative control step below which no descent at maximum regularization is convergence")
+      .def_readwrite("policy_regularization", &SolverOptions::policyRegularization,
+                     "mu of the feedback policy at the solution (compute_policy) [units of l_uu]");
 
   py::class_<IlqrSolver>(m, "IlqrSolver", "iLQR by single shooting on a problem (which it keeps alive).")
       .def(py::init<const ShootingProblem&, const SolverOptions&>(), py::arg("problem"), py::arg("options") = SolverOptions{},
@@ -120,6 +124,13 @@ void bindSolver(py::module_& m) {
           callback(iterationDict(it, names));
         });
       }, py::arg("callback"), "callback(statistics: dict) after every iteration, on the calling thread; None removes it")
+      .def("compute_policy", [](IlqrSolver& s, double regularization) {
+        if (!std::isfinite(regularization) || regularization < 0.0) throw py::value_error("regularization: a number >= 0");
+        py::gil_scoped_release release;
+        return s.computePolicy(regularization);
+      }, py::arg("regularization"),
+         "Relinearizes at the result and runs the backward pass with mu = regularization, so that Ks is the feedback "
+         "policy around it; False (zero gains) when that fails. Releases the GIL.")
       .def_property_readonly("status", &IlqrSolver::status)
       .def_property_readonly("stop_criterion", [](const IlqrSolver& s) {
         py::dict d;

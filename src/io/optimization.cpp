@@ -7,6 +7,7 @@
 
 #include "glissade/dynamics/kinematics.hpp"
 #include "glissade/io/plan_io.hpp"
+#include "glissade/solver/feedback_policy.hpp"
 
 namespace glissade {
 
@@ -15,7 +16,13 @@ StageProblem scenarioProblem(const Scenario& scenario) {
 }
 
 StandingGuess scenarioGuess(const Scenario& scenario) {
-  return standingGuess(*scenario.model, scenario.stepper, scenario.x0, scenario.initialGuess, scenario.knots);
+  StandingGuess guess =
+      standingGuess(*scenario.model, scenario.stepper, scenario.x0, scenario.initialGuess, scenario.knots);
+  std::vector<Eigen::MatrixXd> Ks;
+  if (scenario.initialGuess == InitialGuess::Balance &&
+      regulatorGains(scenarioProblem(scenario), scenario.x0, guess.us.front(), scenario.solver.regularizationMin, Ks))
+    guess.Ks = std::move(Ks);
+  return guess;
 }
 
 namespace {
@@ -49,6 +56,12 @@ std::string likelyCause(const Scenario& scenario, const OptimizationOutcome& out
                   "in the initial rollout of the standing guess (joint PD kp %.3g N m/rad, kd %.3g N m s/rad) - "
                   "the step is unstable at dt = %g s for this robot: try a smaller dt",
                   out.guessGains.stiffness, out.guessGains.damping, dt);
+  else if (out.status == SolverStatus::FailedInitialRollout && scenario.initialGuess == InitialGuess::Balance)
+    std::snprintf(text, sizeof text,
+                  "in the initial rollout of the balance guess (the scenario's regulator at the initial state) - "
+                  "the step is unstable at dt = %g s for this robot: try a smaller dt, or initial_guess: "
+                  "gravity_compensation",
+                  dt);
   else if (out.status == SolverStatus::FailedInitialRollout)
     std::snprintf(text, sizeof text,
                   "in the initial rollout of the zero-torque guess - the step is unstable at dt = %g s for this "
@@ -100,7 +113,11 @@ OptimizationOutcome optimizeScenario(const Scenario& scenario, const OptimizeOpt
   for (const IterationStatistics& s : out.iterations) iterationTime += s.linearizationMs + s.backwardPassMs + s.lineSearchMs;
   out.meanIterationRate = out.iterations.empty() || iterationTime <= 0.0 ? 0.0 : 1e3 * out.iterations.size() / iterationTime;
   out.controls.assign(solver.us().begin(), solver.us().end());
-  out.plan = rolloutPlan(problem.stepper(), scenario.x0, out.controls);
+  // The feedback policy around the result (for `glissade track --feedback policy`); none after a failure.
+  const bool policy = !failed(out.status) && solver.computePolicy(solver.options().policyRegularization);
+  if (policy) out.policyRegularization = solver.options().policyRegularization;
+  out.plan = rolloutPlan(problem.stepper(), scenario.x0, out.controls, {},
+                         policy ? solver.Ks() : std::span<const Eigen::MatrixXd>{});
   out.metrics = computeMetrics(model, out.plan);
   out.guessGains = guess.gains;
   if (failed(out.status) || firstNonFiniteStep(out.plan) >= 0) {
@@ -142,6 +159,7 @@ std::string summaryToJson(const Scenario& scenario, const OptimizationOutcome& o
   j["wall_time"] = o.wallTime;
   j["mean_iteration_rate"] = o.meanIterationRate;
   j["threads"] = o.threads;
+  j["policy_regularization"] = o.policyRegularization ? json(*o.policyRegularization) : json();
   j["horizon"] = scenario.horizon;
   j["dt"] = scenario.stepper.dt;
   j["mu"] = scenario.stepper.contact.mu;

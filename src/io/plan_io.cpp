@@ -105,6 +105,15 @@ std::string planToJson(const Model& model, const Plan& plan, const PlanInfo& inf
   j["contact_normals"] = normals;
   j["gaps"] = gaps;
   j["contact"] = modes;
+  if (!plan.feedback.empty()) {
+    json feedback = json::array();
+    for (const Eigen::MatrixXd& K : plan.feedback) {
+      json rows = json::array();
+      for (Eigen::Index i = 0; i < K.rows(); ++i) rows.push_back(vec(K.row(i).transpose()));
+      feedback.push_back(rows);
+    }
+    j["feedback"] = feedback;
+  }
   return j.dump();
 }
 
@@ -146,24 +155,43 @@ class PlanReader {
     if (!(x >= lo && x <= hi)) fail(key, expected + " (got " + formatNumber(x) + ")");
     return x;
   }
+  /// One row of `width` finite numbers at `k` (a row of the array `key`).
+  Eigen::VectorXd numbers(const json& row, const std::string& k, long width, const char* key) const {
+    if (!row.is_array() || static_cast<long>(row.size()) != width)
+      fail(k, "an array of " + std::to_string(width) + " numbers (as every row of " + key + ")");
+    Eigen::VectorXd v(row.size());
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      if (!finite(row[i]))
+        fail(k, "finite numbers of magnitude at most " + formatNumber(kMaxInputMagnitude) + " (entry " + std::to_string(i) + ")");
+      v[static_cast<Eigen::Index>(i)] = row[i].get<double>();
+    }
+    return v;
+  }
   /// `j[key]`: an array of `count` rows, each of `width` numbers.
   std::vector<Eigen::VectorXd> rows(const json& j, const char* key, std::size_t count, long width) const {
     const json& a = member(j, key, key, "an array of " + std::to_string(count) + " rows");
     if (!a.is_array() || a.size() != count) fail(key, "an array of " + std::to_string(count) + " rows (knots + 1 or knots)");
     std::vector<Eigen::VectorXd> out;
     out.reserve(count);
+    for (std::size_t n = 0; n < count; ++n) out.push_back(numbers(a[n], indexKey(key, n), width, key));
+    return out;
+  }
+  /// `j[key]` when present: an array of `count` matrices, each an array of `height` rows of `width`
+  /// numbers; none when absent.
+  std::vector<Eigen::MatrixXd> matrices(const json& j, const char* key, std::size_t count, long height, long width) const {
+    std::vector<Eigen::MatrixXd> out;
+    if (!j.contains(key)) return out;
+    const std::string shape = std::to_string(height) + " rows of " + std::to_string(width) + " numbers";
+    const json& a = j.at(key);
+    if (!a.is_array() || a.size() != count) fail(key, "an array of " + std::to_string(count) + " matrices of " + shape);
+    out.reserve(count);
     for (std::size_t n = 0; n < count; ++n) {
-      const json& row = a[n];
       const std::string k = indexKey(key, n);
-      if (!row.is_array() || static_cast<long>(row.size()) != width)
-        fail(k, "an array of " + std::to_string(width) + " numbers (as every row of " + key + ")");
-      Eigen::VectorXd v(row.size());
-      for (std::size_t i = 0; i < row.size(); ++i) {
-        if (!finite(row[i]))
-          fail(k, "finite numbers of magnitude at most " + formatNumber(kMaxInputMagnitude) + " (entry " + std::to_string(i) + ")");
-        v[static_cast<Eigen::Index>(i)] = row[i].get<double>();
-      }
-      out.push_back(std::move(v));
+      if (!a[n].is_array() || static_cast<long>(a[n].size()) != height) fail(k, "a matrix of " + shape);
+      Eigen::MatrixXd m(height, width);
+      for (long i = 0; i < height; ++i)
+        m.row(i) = numbers(a[n][static_cast<std::size_t>(i)], indexKey(k, static_cast<std::size_t>(i)), width, key).transpose();
+      out.push_back(std::move(m));
     }
     return out;
   }
@@ -288,6 +316,7 @@ LoadedPlan readPlanJson(const std::string& path) {
     p.modes.push_back(std::move(row));
   }
   p.status.assign(N, StepStatus::Ok);
+  p.feedback = r.matrices(j, "feedback", N, nu, 2 * nv);
   return out;
 }
 

@@ -56,8 +56,10 @@ class ScenarioParser {
         s.initialGuess = InitialGuess::Zero;
       else if (g == "gravity_compensation")
         s.initialGuess = InitialGuess::GravityCompensation;
+      else if (g == "balance")
+        s.initialGuess = InitialGuess::Balance;
       else
-        y_.fail("initial_guess", "zero or gravity_compensation (got '" + g + "')");
+        y_.fail("initial_guess", "zero, gravity_compensation or balance (got '" + g + "')");
     }
     double lengthUnit = 1.0;
     if (root_["length_unit"]) {
@@ -196,7 +198,8 @@ class ScenarioParser {
     const std::string k = "solver";
     y_.checkKeys(n, k, {"max_iterations", "threads", "cost_tolerance", "expected_decrease_tolerance",
                         "regularization_initial", "regularization_min", "regularization_max", "line_search_trials",
-                        "stationary_window", "stationary_tolerance", "control_step_tolerance"});
+                        "stationary_window", "stationary_tolerance", "control_step_tolerance",
+                        "policy_regularization"});
     if (n["max_iterations"]) o.maxIterations = y_.integer(n["max_iterations"], "solver.max_iterations", 1, kMaxIterations);
     if (n["threads"]) o.threads = y_.integer(n["threads"], "solver.threads", 0, kMaxThreads);
     if (n["cost_tolerance"]) o.costTolerance = y_.inRange(n["cost_tolerance"], "solver.cost_tolerance", 0.0, 1.0);
@@ -224,6 +227,8 @@ class ScenarioParser {
       o.stationaryTolerance = y_.inRange(n["stationary_tolerance"], "solver.stationary_tolerance", 0.0, 1.0);
     if (n["control_step_tolerance"])
       o.controlStepTolerance = y_.inRange(n["control_step_tolerance"], "solver.control_step_tolerance", 0.0, 1.0);
+    if (n["policy_regularization"])
+      o.policyRegularization = y_.inRange(n["policy_regularization"], "solver.policy_regularization", 0.0, 1e6);
   }
 
   MpcSettings mpc(const YAML::Node& n, double dt) const {

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "glissade/model/so3.hpp"
+#include "glissade/model/state_manifold.hpp"
 
 namespace glissade {
 
@@ -114,6 +115,18 @@ void stateDifference(const Model& model, const Eigen::Ref<const Eigen::VectorXd>
   const int nq = model.nq(), nv = model.nv();
   difference(model, x0.head(nq), x1.head(nq), out.head(nv));
   out.tail(nv) = x1.tail(nv) - x0.tail(nv);
+}
+
+}  // namespace glissade
+
+namespace glissade {
+
+void RobotStateManifold::integrate(const ConstVectorRef& x, const ConstVectorRef& dx, VectorRef out) const {
+  stateIntegrate(model_, x, dx, out);
+}
+
+void RobotStateManifold::difference(const ConstVectorRef& x0, const ConstVectorRef& x1, VectorRef out) const {
+  stateDifference(model_, x0, x1, out);
 }
 
 }  // namespace glissade

@@ -18,7 +18,7 @@ void shiftForward(std::vector<T>& items, int knots) {
 
 }  // namespace
 
-void shiftPolicy(MpcPolicy& policy, int knots) {
+void shiftPolicy(FeedbackPolicy& policy, int knots) {
   if (knots < 0) throw std::invalid_argument("shiftPolicy: knots must be >= 0");
   if (knots == 0) return;
   shiftForward(policy.xs, knots);
@@ -27,7 +27,7 @@ void shiftPolicy(MpcPolicy& policy, int knots) {
 }
 
 MpcController::MpcController(ShootingProblem& problem, const SolverOptions& solver)
-    : problem_(problem), solver_(problem, solver), segment_(problem.ndx()), xRef_(problem.nx()), dx_(problem.ndx()) {
+    : problem_(problem), solver_(problem, solver), law_(problem) {
   const int N = problem.horizon();
   policy_.xs.assign(N + 1, Eigen::VectorXd::Zero(problem.nx()));
   policy_.us.assign(N, Eigen::VectorXd::Zero(problem.nu()));
@@ -67,16 +67,7 @@ const MpcUpdate& MpcController::update(const Eigen::Ref<const Eigen::VectorXd>& 
 
 void MpcController::control(double sinceUpdate, const Eigen::Ref<const Eigen::VectorXd>& x,
                             Eigen::Ref<Eigen::VectorXd> u) {
-  const int N = problem_.horizon();
-  const double knots = std::max(sinceUpdate, 0.0) / problem_.timeStep();
-  const int n = std::min(static_cast<int>(std::floor(knots)), N - 1);
-  const double a = std::min(knots - n, 1.0);
-  problem_.difference(policy_.xs[n], policy_.xs[n + 1], segment_);
-  segment_ *= a;
-  problem_.integrate(policy_.xs[n], segment_, xRef_);
-  problem_.difference(xRef_, x, dx_);
-  u = policy_.us[n];
-  u.noalias() += policy_.Ks[n] * dx_;
+  law_.control(policy_, sinceUpdate / problem_.timeStep(), x, u);
 }
 
 }  // namespace glissade

@@ -92,7 +92,7 @@ bool appliedTorque(const Stepper& stepper, const Eigen::VectorXd& u, Eigen::Vect
 
 // The policy's first step (xs[0], us[0]) re-simulated: contact forces [N] and normals, world
 // (zero when the step fails: never a NaN in the outputs).
-void plannedContacts(const Stepper& stepper, StepperData& data, const MpcPolicy& policy, Eigen::VectorXd& next,
+void plannedContacts(const Stepper& stepper, StepperData& data, const FeedbackPolicy& policy, Eigen::VectorXd& next,
                      Matrix3X& forces, Matrix3X& normals) {
   if (usable(stepper.step(data, policy.xs[0], policy.us[0], next))) {
     for (int i = 0; i < forces.cols(); ++i) {

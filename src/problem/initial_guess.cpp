@@ -104,7 +104,7 @@ StandingGuess standingGuess(const Model& model, const StepperOptions& stepper, c
   const Ground& ground = *stepper.contact.ground;
   Eigen::VectorXd u = Eigen::VectorXd::Zero(nu);
   StandingGuess out;
-  if (guess == InitialGuess::GravityCompensation) {
+  if (guess != InitialGuess::Zero) {
     const Eigen::VectorXd q0 = x0.head(model.nq());
     const Eigen::VectorXd tau = gravityCompensation(model, q0, ground);
     Eigen::VectorXd slope = Eigen::VectorXd::Ones(nu);

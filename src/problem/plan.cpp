@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include "glissade/dynamics/kinematics.hpp"
 #include "glissade/model/data.hpp"
@@ -53,13 +54,16 @@ int firstNonFiniteStep(const Plan& plan) {
   const std::size_t knots = plan.q.size();
   for (std::size_t n = 0; n < knots; ++n)
     if (bad(plan.q, n) || bad(plan.v, n) || bad(plan.u, n) || bad(plan.control, n) || bad(plan.contactPositions, n) ||
-        bad(plan.contactForces, n) || bad(plan.contactVelocities, n) || bad(plan.contactNormals, n) || bad(plan.gaps, n))
+        bad(plan.contactForces, n) || bad(plan.contactVelocities, n) || bad(plan.contactNormals, n) || bad(plan.gaps, n) ||
+        bad(plan.feedback, n))
       return static_cast<int>(n);
   return -1;
 }
 
 Plan rolloutPlan(const Stepper& stepper, const Eigen::VectorXd& x0, const std::vector<Eigen::VectorXd>& controls,
-                 const ContactClassification& classification) {
+                 const ContactClassification& classification, std::span<const Eigen::MatrixXd> gains) {
+  if (!gains.empty() && gains.size() != controls.size())
+    throw std::invalid_argument("rolloutPlan: one gain per control, or none");
   const Model& model = stepper.model();
   const int nq = model.nq(), nv = model.nv(), nf = model.ncontacts();
   const double dt = stepper.options().dt;
@@ -73,8 +77,10 @@ Plan rolloutPlan(const Stepper& stepper, const Eigen::VectorXd& x0, const std::v
   plan.q.push_back(x.head(nq));
   plan.v.push_back(x.tail(nv));
   plan.contactPositions.push_back(contactCentres(model, kinematics, x.head(nq)));
-  for (const Eigen::VectorXd& u : controls) {
+  for (std::size_t n = 0; n < controls.size(); ++n) {
+    const Eigen::VectorXd& u = controls[n];
     plan.status.push_back(stepper.step(data, x, u, next));
+    if (!gains.empty()) plan.feedback.push_back(data.saturationSlope.asDiagonal() * gains[n]);
     x = next;
     plan.q.push_back(x.head(nq));
     plan.v.push_back(x.tail(nv));

@@ -13,6 +13,8 @@
 #include "glissade/io/input_error.hpp"
 #include "glissade/model/data.hpp"
 #include "glissade/model/state.hpp"
+#include "glissade/model/state_manifold.hpp"
+#include "glissade/solver/feedback_policy.hpp"
 #include "glissade/sim/mujoco_model.hpp"
 #include "glissade/sim/stepper_plant.hpp"
 
@@ -58,6 +60,27 @@ double feetReach(const Model& model, const Eigen::VectorXd& q) {
   double sum = 0.0;
   for (int f = 0; f < model.ncontacts(); ++f) sum += (data.contactPosition.col(f) - q.head<3>()).head<2>().norm();
   return sum / model.ncontacts();
+}
+
+// The optimizer's policy around `plan` (Plan::feedback) with its reference states moved so that
+// knot 0's base lies at the horizontal position and heading of the configuration `start` (height,
+// tilt, joints and the velocities, which are in the base frame, unchanged).
+FeedbackPolicy anchoredPolicy(const Plan& plan, const Eigen::VectorXd& start) {
+  FeedbackPolicy policy{{}, plan.u, plan.feedback};
+  const double turn = heading(start) - heading(plan.q[0]);
+  const Mat3 R = yawRotation(turn);
+  const Eigen::Quaterniond rotation(Eigen::AngleAxisd(turn, Vec3::UnitZ()));
+  Vec3 shift = start.head<3>() - plan.q[0].head<3>();
+  shift.z() = 0.0;
+  for (std::size_t n = 0; n < plan.q.size(); ++n) {
+    Eigen::VectorXd x(plan.q[n].size() + plan.v[n].size());
+    x << plan.q[n], plan.v[n];
+    x.head<3>() = R * (plan.q[n].head<3>() - plan.q[0].head<3>()) + plan.q[0].head<3>() + shift;
+    const Eigen::Quaterniond orientation(plan.q[n][6], plan.q[n][3], plan.q[n][4], plan.q[n][5]);
+    x.segment<4>(3) = (rotation * orientation).normalized().coeffs();  // x y z w
+    policy.xs.push_back(std::move(x));
+  }
+  return policy;
 }
 
 double taskValue(TaskMetric metric, const BaseMotion& m) {
@@ -197,6 +220,10 @@ TaskMetric chooseTaskMetric(const Model& model, const Plan& plan, const Tracking
                                                                                                : TaskMetric::Displacement;
 }
 
+const char* toString(TrackingFeedback feedback) {
+  return feedback == TrackingFeedback::Policy ? "policy" : "joint_pd";
+}
+
 const char* toString(TrackingEngine engine) { return engine == TrackingEngine::Mujoco ? "mujoco" : "internal"; }
 
 const char* toString(TaskMetric metric) {
@@ -262,14 +289,24 @@ TrackingReport trackPlan(const Model& model, const Plan& plan, const TrackingOpt
   const int ticks = *ticksPerStep;
   const double period = plan.dt / ticks;
 
+  const bool policy = options.feedback == TrackingFeedback::Policy;
+  if (policy && static_cast<int>(plan.feedback.size()) != N)
+    throw std::invalid_argument("trackPlan: feedback policy needs the plan's feedback gains (one per step)");
+
   TrackingReport r;
   r.engine = options.engine;
+  r.feedback = options.feedback;
   r.controlRate = 1.0 / period;
   r.loops = K;
-  r.gains = options.gains.kp.size() == 0 && options.gains.kd.size() == 0 ? TrackingGains::derived(model, r.controlRate)
-                                                                        : options.gains;
-  const TrackingController controller(model, r.gains);
+  if (!policy)
+    r.gains = options.gains.kp.size() == 0 && options.gains.kd.size() == 0 ? TrackingGains::derived(model, r.controlRate)
+                                                                          : options.gains;
+  const std::optional<TrackingController> controller =
+      policy ? std::nullopt : std::optional<TrackingController>(std::in_place, model, r.gains);
   const PlanReference reference(model, plan);
+  const RobotStateManifold manifold(model);
+  FeedbackLaw law(manifold);
+  FeedbackPolicy loopPolicy;  // the policy of the current loop (anchored at its start)
 
   std::unique_ptr<Plant> plant;
   const Ground& ground = *plan.contact.ground;
@@ -314,6 +351,7 @@ TrackingReport trackPlan(const Model& model, const Plan& plan, const TrackingOpt
   long saturated = 0, total = 0;
   int nextKnot = 0;  // the plan knot the execution has reached
   for (int k = 0; k < K && !r.fell && !r.diverged; ++k) {
+    if (policy) loopPolicy = anchoredPolicy(plan, k == 0 ? plan.q[0] : ex.q.back());
     for (int n = 0; n < N && !r.fell && !r.diverged; ++n) {
       appliedSum.setZero();
       commandSum.setZero();
@@ -322,7 +360,12 @@ TrackingReport trackPlan(const Model& model, const Plan& plan, const TrackingOpt
         const Eigen::VectorXd& x = plant->state();
         reference.sample(n, static_cast<double>(j) / ticks, ref);
         observe(x, ref, ((static_cast<double>(k) * N + n) * ticks + j) * period);
-        saturated += controller.torque(ref, x, command, applied);
+        if (policy) {
+          law.control(loopPolicy, n + static_cast<double>(j) / ticks, x, command);
+          saturated += clipTorque(model, command, applied);
+        } else {
+          saturated += controller->torque(ref, x, command, applied);
+        }
         ++total;
         if (!plant->advance(applied)) {
           r.diverged = true;
@@ -399,7 +442,10 @@ std::string trackingToJson(const Model& model, const TrackingReport& r, const Tr
   j["timestep"] = r.timestep;
   j["loops"] = r.loops;
   j["duration"] = r.executed.knots() * r.executed.dt;
-  j["gains"] = {{"joints", model.jointNames()}, {"kp", vector(r.gains.kp)}, {"kd", vector(r.gains.kd)}};
+  j["feedback"] = toString(r.feedback);
+  j["gains"] = r.feedback == TrackingFeedback::JointPd
+                   ? json{{"joints", model.jointNames()}, {"kp", vector(r.gains.kp)}, {"kd", vector(r.gains.kd)}}
+                   : json();
   j["completed"] = r.completed;
   j["fell"] = r.fell;
   j["diverged"] = r.diverged;

@@ -1,5 +1,6 @@
 add_library(glissade_solver STATIC
   dense_products.cpp
+  feedback_policy.cpp
   ilqr.cpp
   linear_quadratic_problem.cpp
   riccati.cpp

@@ -261,6 +261,25 @@ void IlqrSolver::advanceBackwardPass() {
   }
 }
 
+bool IlqrSolver::computePolicy(double regularization) {
+  if (!std::isfinite(regularization) || regularization < 0.0)
+    throw std::invalid_argument("IlqrSolver::computePolicy: regularization must be finite and >= 0");
+  const double mu = mu_;
+  mu_ = regularization;  // the pass that runs behind the linearization is the policy's
+  const int failures = linearizeAll();
+  RiccatiResult pass = pipelinedPass_;
+  if (failures == 0 && passNext_.load() != -1)
+    pass = riccatiBackwardPass(derivatives_, terminalDerivatives_, mu_, riccati_, ks_, Ks_);
+  passNext_.store(-2);
+  mu_ = mu;
+  if (failures == 0 && pass.success) return true;
+  for (int n = 0; n < N_; ++n) {
+    ks_[n].setZero();
+    Ks_[n].setZero();
+  }
+  return false;
+}
+
 int IlqrSolver::lineSearch(const RiccatiResult& model, IterationStatistics& stats) {
   const int slots = static_cast<int>(trials_.size());
   const int maxTrials = options_.lineSearchMaxTrials;

@@ -282,6 +282,7 @@ def scenario_key_cases():
         "stationary_window": [("zero", 0), ("big", 100001), ("fraction", 2.5)],
         "stationary_tolerance": [("negative", -1e-7), ("big", 2), ("nan", Raw(".nan"))],
         "control_step_tolerance": [("negative", -1), ("inf", Raw(".inf")), ("text", "small")],
+        "policy_regularization": [("negative", -1), ("huge", 1e7), ("text", "soft")],
     }.items():
         for id, v in cases:
             add("solver-%s-%s" % (k.replace("_", "-"), id), "solver." + k, v, "solver." + k)
@@ -808,6 +809,12 @@ def flag_cases():
                   ("309-digits", NINES_309)]:
         add("track-loops-" + id, trk + ["--loops", v], ["--loops"], prepopulate=True)
     add("track-engine-unknown", trk + ["--engine", "ode"], ["--engine"], prepopulate=True)
+    add("track-feedback-unknown", trk + ["--feedback", "lqr"], ["--feedback"], prepopulate=True)
+    add("track-feedback-policy-with-gains", trk + ["--engine", "internal", "--feedback", "policy", "--gains",
+                                                   "{dir}/nowhere.yaml"], ["--gains"], prepopulate=True)
+    add("track-feedback-policy-of-an-execution", ["track", "{results}/track/trajectory.json", "--engine", "internal",
+                                                  "--feedback", "policy", "--out", "{out}"],
+        ["trajectory.json: feedback:"], prepopulate=True)
     add("track-metric-unknown", trk + ["--metric", "speed"], ["--metric"], prepopulate=True)
     add("track-gains-missing", trk + ["--engine", "internal", "--gains", "{dir}/nowhere.yaml"], ["nowhere.yaml"],
         prepopulate=True)
@@ -1138,6 +1145,11 @@ def plan_json_cases():
     edit("contact-modes-number", "contact.0", [1], "contact[0]")
     edit("contact-modes-missing", "contact", DELETE, "contact")
     edit("contact-modes-short", "contact", [["open"]], "contact")
+    edit("feedback-count", "feedback", [[[0] * 18] * 3], "feedback")
+    edit("feedback-row-short", "feedback.0.1", [0, 0], "feedback[0][1]")
+    edit("feedback-rows-missing", "feedback.2", [], "feedback[2]")
+    edit("feedback-text", "feedback.1.0", ["stiff"] * 18, "feedback[1][0]")
+    edit("feedback-scalar", "feedback", 5, "feedback")
     edit("contact-model-c1-text", "contact_model.c1", "x", "contact_model.c1")
     edit("contact-model-c3-zero", "contact_model.c3", 0, "contact_model")
     edit("contact-model-friction-unknown", "contact_model.friction", "exact", "contact_model.friction")

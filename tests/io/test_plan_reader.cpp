@@ -106,6 +106,10 @@ const Corruption kCorruptions[] = {
   {"mode_unknown", [](json& p) { p["contact"][2][0] = "flying"; }, "contact[2]", "\"open\", \"stick\" or \"slip\""},
   {"mode_number", [](json& p) { p["contact"][2][0] = 1; }, "contact[2]", "\"open\", \"stick\" or \"slip\""},
   {"modes_short", [](json& p) { p["contact"].erase(4); }, "contact", "an array of 5 rows"},
+  {"feedback_count", [](json& p) { p["feedback"].erase(0); }, "feedback", "an array of 5 matrices of 3 rows of 18 numbers"},
+  {"feedback_rows", [](json& p) { p["feedback"][2].erase(0); }, "feedback[2]", "a matrix of 3 rows of 18 numbers"},
+  {"feedback_width", [](json& p) { p["feedback"][1][0].push_back(0); }, "feedback[1][0]", "an array of 18 numbers (as every row of feedback)"},
+  {"feedback_null", [](json& p) { p["feedback"][0][1][4] = nullptr; }, "feedback[0][1]", "finite numbers of magnitude at most 1e+15 (entry 4)"},
 };
 // clang-format on
 
@@ -118,6 +122,22 @@ TEST(PlanReader, TheValidPlanReadsBack) {
   ASSERT_EQ(p.plan.knots(), 5);
   EXPECT_EQ(p.plan.q[0].size(), 10);
   EXPECT_EQ(p.plan.modes[0].size(), 1u);
+  // The optimizer's feedback gains, to the bit (3 joints, 2 x 9 tangent entries; zero here, as the
+  // scenario has no state cost).
+  ASSERT_EQ(p.plan.feedback.size(), 5u);
+  const json& gains = validPlan().at("feedback");
+  for (int n = 0; n < 5; ++n) {
+    ASSERT_EQ(p.plan.feedback[n].rows(), 3);
+    ASSERT_EQ(p.plan.feedback[n].cols(), 18);
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 18; ++k) EXPECT_EQ(p.plan.feedback[n](i, k), gains[n][i][k].get<double>());
+  }
+  // Without the key (an executed trajectory) the plan has none.
+  json without = validPlan();
+  without.erase("feedback");
+  const std::string file = (kDir / "without_feedback.json").string();
+  std::ofstream(file) << without.dump();
+  EXPECT_TRUE(readPlanJson(file).plan.feedback.empty());
 }
 
 // A number past the largest double is refused by the JSON reader (it would read as infinity),

@@ -167,7 +167,7 @@ TEST(Scenario, BadInputNamesFileKeyAndExpectation) {
   expectInputError(writeScenario("bad_mu", "horizon: 1\nmu: [0.7]\ncosts: {}\n"), "mu", "a finite number");
   expectInputError(writeScenario("bad_dt", "horizon: 1\ndt: 0\ncosts: {}\n"), "dt", "a number in");
   expectInputError(writeScenario("bad_guess", "horizon: 1\ninitial_guess: jump\ncosts: {}\n"), "initial_guess",
-                   "zero or gravity_compensation");
+                   "zero, gravity_compensation or balance");
   expectInputError(writeScenario("bad_weight", "horizon: 1\ncosts:\n  regularization: {base_position: [1, 2]}\n"),
                    "costs.regularization.base_position", "a list of 3 numbers");
   expectInputError(writeScenario("negative_weight", "horizon: 1\ncosts:\n  input: -1\n"), "costs.input", ">= 0");

@@ -26,8 +26,8 @@ const Scenario& pushRecovery() {
   return s;
 }
 
-MpcPolicy numberedPolicy(int N) {
-  MpcPolicy p;
+FeedbackPolicy numberedPolicy(int N) {
+  FeedbackPolicy p;
   for (int n = 0; n <= N; ++n) p.xs.push_back(Eigen::VectorXd::Constant(2, n));
   for (int n = 0; n < N; ++n) {
     p.us.push_back(Eigen::VectorXd::Constant(1, 10 + n));
@@ -36,19 +36,19 @@ MpcPolicy numberedPolicy(int N) {
   return p;
 }
 
-TEST(MpcPolicy, ShiftMovesEveryKnotForwardAndRepeatsTheTail) {
+TEST(FeedbackPolicy, ShiftMovesEveryKnotForwardAndRepeatsTheTail) {
   const int N = 5;
-  MpcPolicy p = numberedPolicy(N);
+  FeedbackPolicy p = numberedPolicy(N);
   shiftPolicy(p, 2);
   for (int n = 0; n <= N; ++n) EXPECT_EQ(p.xs[n][0], std::min(n + 2, N)) << n;
   for (int n = 0; n < N; ++n) {
     EXPECT_EQ(p.us[n][0], 10 + std::min(n + 2, N - 1)) << n;
     EXPECT_EQ(p.Ks[n](0, 1), 100 + std::min(n + 2, N - 1)) << n;
   }
-  MpcPolicy same = numberedPolicy(N);
+  FeedbackPolicy same = numberedPolicy(N);
   shiftPolicy(same, 0);
   EXPECT_EQ(same.xs[3][0], 3);
-  MpcPolicy far = numberedPolicy(N);
+  FeedbackPolicy far = numberedPolicy(N);
   shiftPolicy(far, 50);  // beyond the horizon: everything is the last knot
   EXPECT_EQ(far.xs[0][0], N);
   EXPECT_EQ(far.us[0][0], 10 + N - 1);

@@ -18,6 +18,16 @@ def test_load_scenario_reads_the_file():
     np.testing.assert_array_equal(scenario.x0[:scenario.model.nq], scenario.model.q_nominal)
 
 
+def test_the_balance_guess_feeds_back_the_base():
+    scenario = glissade.load_scenario(scenario_file("stand"))
+    assert scenario.initial_guess == glissade.InitialGuess.BALANCE
+    balance = glissade.scenario_guess(scenario)
+    pd = glissade.scenario_guess(glissade.load_scenario(scenario_file("stand"), {"initial_guess": "gravity_compensation"}))
+    np.testing.assert_array_equal(balance.us, pd.us)
+    assert len(balance.Ks) == scenario.knots and np.abs(balance.Ks[0][:, :6]).max() > 1.0
+    assert np.abs(pd.Ks[0][:, :6]).max() == 0.0
+
+
 def test_overrides_apply_as_the_command_line_set_does():
     scenario = glissade.load_scenario(scenario_file("emerging_gait"),
                                       {"horizon": "0.5", "mu": 0.4, "solver.max_iterations": "7",

@@ -43,6 +43,21 @@ def test_mujoco_engine_follows_the_plan(gait):
     assert glissade.track_plan(scenario.model, plan, stiff).completed
 
 
+def test_the_plan_feedback_policy_executes_in_mujoco(gait):
+    scenario, plan = gait
+    model = scenario.model
+    assert plan.feedback.shape == (plan.knots, model.nu, 2 * model.nv) and np.isfinite(plan.feedback).all()
+    options = glissade.TrackingOptions()
+    assert options.feedback == glissade.TrackingFeedback.JOINT_PD
+    options.feedback = glissade.TrackingFeedback.POLICY
+    report = glissade.track_plan(model, plan, options)
+    assert report.completed and not report.fell and report.task_relative_error < 0.1
+    executed = report.executed
+    assert executed.feedback.shape == (0, 0, 0)
+    with pytest.raises(ValueError, match="feedback"):
+        glissade.track_plan(model, executed, options)
+
+
 def test_track_plan_refuses_a_plan_of_another_robot(gait, root):
     _, plan = gait
     hopper = glissade.load_robot(str(root / "models" / "hopper" / "hopper.yaml"))

@@ -1,6 +1,7 @@
 """The iLQR solver on a scenario's problem: the per-iteration callback, warm starts, one
 iteration at a time (MPC), determinism across thread counts."""
 import numpy as np
+import pytest
 
 import glissade
 from conftest import scenario_file
@@ -46,6 +47,15 @@ def test_solver_on_the_scenario_problem_is_the_optimize_pipeline():
     outcome = glissade.optimize_scenario(scenario, threads=1)  # other thread count, same result
     np.testing.assert_array_equal(outcome.controls, solver.us)
     assert outcome.final_cost == solver.cost and outcome.status == status
+    # The feedback policy around the result, as glissade optimize writes it into plan.json: the
+    # gains on the applied torque, K scaled by the slope of the input saturation (eq. 7).
+    assert solver.compute_policy(scenario.solver.policy_regularization) and scenario.solver.policy_regularization == 0.02
+    limit = scenario.model.effort_limit
+    for n in (0, 17, problem.horizon - 1):
+        slope = 2.0 * (1.0 - (outcome.plan.u[n] / limit) ** 2)
+        np.testing.assert_allclose(outcome.plan.feedback[n], slope[:, None] * solver.Ks[n], rtol=1e-9, atol=1e-12)
+    with pytest.raises(ValueError, match="regularization"):
+        solver.compute_policy(-1.0)
 
 
 def test_iterate_and_open_loop_warm_start():

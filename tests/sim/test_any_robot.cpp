@@ -4,14 +4,21 @@
 //     the plan replayed in MuJoCo with the derived tracking gains without falling (its Table I-style
 //     error printed);
 //   - scenarios/stand.yaml on mass-scaled copies of ANYmal of 1 kg and 100 kg (made here): the
-//     solve succeeds, the base stays within 1 cm of where it started, and the replay stands.
+//     solve succeeds, the base stays within 1 cm of where it started, and the replay stands;
+//   - the humanoid standing (stand.yaml) and squatting 10 cm (humanoid_squat.yaml) on four-corner
+//     soles, Bolt balancing on point feet and shifting its base 5 cm sideways (bolt_side_shift.yaml),
+//     each replayed in MuJoCo with the plan's feedback policy without falling.
 // Every run goes through the built command, as a user runs it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -32,15 +39,16 @@ nlohmann::json readJson(const fs::path& path) {
 
 const fs::path kSource = GLISSADE_SOURCE_DIR;
 
-// Optimizes `scenario` on `robot` into dir, then replays it in MuJoCo; returns the summary and the
-// tracking report (null on failure, with the test failed).
+// Optimizes `scenario` on `robot` into dir, then replays it in MuJoCo with `feedback` (joint_pd or
+// policy); returns the summary and the tracking report (null on failure, with the test failed).
 std::pair<nlohmann::json, nlohmann::json> optimizeAndTrack(const fs::path& scenario, const fs::path& robot,
-                                                          const fs::path& dir) {
+                                                          const fs::path& dir, const std::string& feedback = "joint_pd") {
   const CommandRun optimize = runGlissade({"optimize", scenario.string(), "--set", "robot=" + robot.string(), "--out",
                                            dir.string(), "--quiet", "--no-report"});
   EXPECT_EQ(optimize.exitCode, 0) << optimize.output;
   if (optimize.exitCode != 0) return {};
-  const CommandRun track = runGlissade({"track", (dir / "plan.json").string(), "--robot", robot.string(), "--out", dir.string()});
+  const CommandRun track = runGlissade({"track", (dir / "plan.json").string(), "--robot", robot.string(), "--feedback",
+                                        feedback, "--out", dir.string()});
   std::printf("%s", track.output.c_str());
   EXPECT_NE(track.exitCode, 2) << track.output;
   nlohmann::json tracking = readJson(dir / "tracking.json");
@@ -96,5 +104,96 @@ INSTANTIATE_TEST_SUITE_P(OneAndOneHundredKilograms, ScaledStand, ::testing::Valu
                          [](const ::testing::TestParamInfo<double>& info) {
                            return std::to_string(static_cast<int>(info.param)) + "kg";
                          });
+
+
+// The base positions of a trajectory file (plan.json layout): knot by knot.
+std::vector<std::array<double, 3>> basePositions(const fs::path& file) {
+  std::vector<std::array<double, 3>> out;
+  const nlohmann::json plan = readJson(file);
+  if (plan.is_null()) return out;
+  for (const nlohmann::json& q : plan.at("q")) out.push_back({q.at(0).get<double>(), q.at(1).get<double>(), q.at(2).get<double>()});
+  return out;
+}
+
+// The largest change of base coordinate `axis` from the start (signed: the extreme).
+double extremeShift(const std::vector<std::array<double, 3>>& p, int axis) {
+  double extreme = 0.0;
+  for (const auto& x : p)
+    if (std::abs(x[axis] - p.front()[axis]) > std::abs(extreme)) extreme = x[axis] - p.front()[axis];
+  return extreme;
+}
+
+// Steps (of the N in the plan) in which at least one contact point is open.
+int stepsWithAnOpenContact(const fs::path& plan) {
+  int open = 0;
+  for (const nlohmann::json& row : readJson(plan).at("contact"))
+    open += std::any_of(row.begin(), row.end(), [](const nlohmann::json& m) { return m == "open"; });
+  return open;
+}
+
+// The plan in dir (plan.json) moves its base along `axis` to `target` from the start (signed,
+// within `tolerance`) and back to within `back`; its MuJoCo execution (trajectory.json) goes as
+// far within 10% and comes back to within 1 cm. Prints the four figures.
+void checkExcursionAndReturn(const fs::path& dir, const char* what, int axis, double target, double tolerance,
+                             double back) {
+  const auto planned = basePositions(dir / "plan.json"), executed = basePositions(dir / "trajectory.json");
+  ASSERT_FALSE(planned.empty());
+  ASSERT_FALSE(executed.empty());
+  const double reach = extremeShift(planned, axis), executedReach = extremeShift(executed, axis);
+  const double end = planned.back()[axis] - planned.front()[axis], executedEnd = executed.back()[axis] - executed.front()[axis];
+  std::printf("%s: planned %.2f cm, executed in MuJoCo %.2f cm; back to %.2f cm (plan), %.2f cm (MuJoCo)\n", what,
+              100 * reach, 100 * executedReach, 100 * end, 100 * executedEnd);
+  EXPECT_NEAR(reach, target, tolerance) << what << " [m]";
+  EXPECT_LT(std::abs(end), back) << what << " [m]: back";
+  EXPECT_NEAR(executedReach, reach, 0.1 * std::abs(reach)) << what << " [m]";
+  EXPECT_LT(std::abs(executedEnd), 0.01) << what << " [m]";
+}
+
+const fs::path kHumanoid = kSource / "models" / "humanoid" / "humanoid.yaml";
+
+// The humanoid stands 2 s on its flat soles (stand.yaml, the balance guess) with all eight sole
+// corners loaded, and its policy replay in MuJoCo stands too.
+TEST(HumanoidMotion, StandsTwoSecondsOnFourCornerSoles) {
+  const fs::path dir = glissade::testing::scratchDirectory("glissade_humanoid_stand");
+  const auto [summary, tracking] = optimizeAndTrack(kSource / "scenarios" / "stand.yaml", kHumanoid, dir, "policy");
+  ASSERT_FALSE(summary.is_null());
+  EXPECT_TRUE(summary.at("converged").get<bool>()) << summary.at("status");
+  const nlohmann::json& m = summary.at("metrics");
+  for (int i = 0; i < 3; ++i) EXPECT_LT(std::abs(m.at("base_displacement").at(i).get<double>()), 0.01) << "axis " << i;
+  EXPECT_EQ(stepsWithAnOpenContact(dir / "plan.json"), 0) << "every sole corner carries load at every step";
+  EXPECT_LT(m.at("max_cone_violation").get<double>(), 1e-6);
+  if (!tracking.is_null()) EXPECT_LT(tracking.at("base").at("max_tilt_deg").get<double>(), 5.0);
+  if (!HasFailure()) fs::remove_all(dir);
+}
+
+// The humanoid squats 10 cm and stands up again (humanoid_squat.yaml) on flat soles, and the plan
+// replays in MuJoCo with its policy without falling, squatting as deep.
+TEST(HumanoidMotion, SquatsTenCentimetresAndBack) {
+  const fs::path dir = glissade::testing::scratchDirectory("glissade_humanoid_squat");
+  const auto [summary, tracking] = optimizeAndTrack(kSource / "scenarios" / "humanoid_squat.yaml", kHumanoid, dir, "policy");
+  ASSERT_FALSE(summary.is_null());
+  EXPECT_TRUE(summary.at("converged").get<bool>()) << summary.at("status");
+  checkExcursionAndReturn(dir, "humanoid squat", 2, -0.10, 0.005, 0.01);
+  EXPECT_EQ(stepsWithAnOpenContact(dir / "plan.json"), 0) << "the soles stay flat on the ground";
+  EXPECT_LT(summary.at("metrics").at("max_cone_violation").get<double>(), 1e-6);
+  if (!HasFailure()) fs::remove_all(dir);
+}
+
+// Bolt, point-footed, balances on its two feet, shifts its base 5 cm to its left and back
+// (bolt_side_shift.yaml), and the plan replays in MuJoCo with its policy without falling. The
+// joint PD replay falls (no base feedback for an inverted pendulum): printed, not required.
+TEST(BoltMotion, BalancesAndShiftsItsBaseFiveCentimetresSidewaysAndBack) {
+  const fs::path robot = kSource / "models" / "bolt" / "bolt.yaml";
+  const fs::path dir = glissade::testing::scratchDirectory("glissade_bolt_side_shift");
+  const auto [summary, tracking] = optimizeAndTrack(kSource / "scenarios" / "bolt_side_shift.yaml", robot, dir, "policy");
+  ASSERT_FALSE(summary.is_null());
+  EXPECT_TRUE(summary.at("converged").get<bool>()) << summary.at("status");
+  checkExcursionAndReturn(dir, "bolt side shift", 1, 0.05, 0.0025, 0.005);
+  EXPECT_LT(summary.at("metrics").at("max_cone_violation").get<double>(), 1e-6);
+  const CommandRun pd = runGlissade({"track", (dir / "plan.json").string(), "--out", (dir / "pd").string(), "--quiet"});
+  std::printf("bolt side shift with the joint PD: %s\n", pd.exitCode == 0 ? "stands" : "falls");
+  EXPECT_NE(pd.exitCode, 2) << pd.output;
+  if (!HasFailure()) fs::remove_all(dir);
+}
 
 }  // namespace

@@ -91,7 +91,7 @@ INSTANTIATE_TEST_SUITE_P(Motions, TableI, ::testing::ValuesIn(kMotions),
 }  // namespace
 
 // Issue 6: a 14-step trot (scenarios/trot_14_steps.yaml, the hinted-trot cost over 6 s) executed
-// open loop in MuJoCo without falling. A step is a lift-off (>= 3 cm clearance) of both feet of
+// open loop in MuJoCo without falling, and with its feedback policy within 5% of its displacement. A step is a lift-off (>= 3 cm clearance) of both feet of
 // a diagonal pair at overlapping times; the pairs must alternate.
 TEST(LongWalk, FourteenStepTrotRunsOpenLoopInMujocoWithoutFalling) {
   const fs::path scenario = fs::path(GLISSADE_SOURCE_DIR) / "scenarios" / "trot_14_steps.yaml";
@@ -125,5 +125,18 @@ TEST(LongWalk, FourteenStepTrotRunsOpenLoopInMujocoWithoutFalling) {
   const CommandRun track = runGlissade({"track", (dir / "plan.json").string(), "--out", dir.string()});
   std::printf("%s", track.output.c_str());
   EXPECT_EQ(track.exitCode, 0) << "the 14-step trot fell in MuJoCo:\n" << track.output;
+  // Executed with the plan's own feedback policy (issue: walking under MPC, plans executed with
+  // their policy): the displacement within 5% of the plan's (the joint PD above ends 49-51% short,
+  // depending on round-off).
+  const fs::path policyDir = dir / "policy";
+  const CommandRun policy =
+      runGlissade({"track", (dir / "plan.json").string(), "--feedback", "policy", "--out", policyDir.string()});
+  std::printf("%s", policy.output.c_str());
+  EXPECT_EQ(policy.exitCode, 0) << "the 14-step trot fell in MuJoCo with its policy:\n" << policy.output;
+  std::ifstream trackingFile(policyDir / "tracking.json");
+  ASSERT_TRUE(trackingFile) << policy.output;
+  const nlohmann::json tracking = nlohmann::json::parse(trackingFile);
+  EXPECT_EQ(tracking.at("feedback"), "policy");
+  EXPECT_LE(tracking.at("task").at("relative_error").get<double>(), 0.05) << policy.output;
   if (!HasFailure()) fs::remove_all(dir);
 }

@@ -15,6 +15,8 @@
 #include "glissade/dynamics/crba.hpp"
 #include "glissade/dynamics/kinematics.hpp"
 #include "glissade/io/input_error.hpp"
+#include "glissade/io/optimization.hpp"
+#include "glissade/io/scenario.hpp"
 #include "glissade/model/robot_loader.hpp"
 #include "glissade/model/state.hpp"
 #include "glissade/problem/initial_guess.hpp"
@@ -411,6 +413,66 @@ TEST(Tracking, FallsWithoutTorques) {
   EXPECT_EQ(r.executed.knots(), static_cast<int>(std::ceil(*r.fallTime / plan.dt + 1e-9)))
       << "stops at the end of the step it fell in";
   EXPECT_LT(r.minBaseHeight, r.fallHeight);
+}
+
+// ANYmal standing for `horizon` seconds (scenarios/stand.yaml), optimized: a plan with the
+// optimizer's feedback gains.
+Plan optimizedStand(double horizon) {
+  const Scenario scenario = loadScenario(std::string(GLISSADE_SOURCE_DIR) + "/scenarios/stand.yaml",
+                                         {{"horizon", std::to_string(horizon)}, {"solver.max_iterations", "20"}});
+  OptimizationOutcome outcome = optimizeScenario(scenario);
+  EXPECT_FALSE(failed(outcome.status)) << toString(outcome.status);
+  return outcome.plan;
+}
+
+double baseOffset(const Plan& executed, const Plan& plan) {
+  return (executed.q.back().head<3>() - plan.q[executed.knots()].head<3>()).norm();
+}
+
+TEST(Tracking, PolicyFeedbackReproducesThePlanAndPullsTheBaseBack) {
+  const Model& model = anymal();
+  const Plan plan = optimizedStand(1.0);
+  ASSERT_EQ(static_cast<int>(plan.feedback.size()), plan.knots());
+  EXPECT_EQ(plan.feedback[0].rows(), model.nu());
+  EXPECT_EQ(plan.feedback[0].cols(), 2 * model.nv());
+  EXPECT_GT(plan.feedback[0].block(0, 0, model.nu(), 6).norm(), 1.0) << "the policy feeds back the base";
+  TrackingOptions options;
+  options.engine = TrackingEngine::Internal;
+  options.feedback = TrackingFeedback::Policy;
+  // On the plan's own dynamics the deviation is zero at every knot: the plan itself.
+  const TrackingReport same = trackPlan(model, plan, options);
+  ASSERT_TRUE(same.completed);
+  EXPECT_EQ(same.feedback, TrackingFeedback::Policy);
+  EXPECT_EQ(same.gains.kp.size(), 0);
+  for (int n = 0; n <= plan.knots(); ++n) EXPECT_EQ(same.executed.q[n], plan.q[n]) << "knot " << n;
+  // Started with the base moving sideways at 0.1 m/s: the policy brings the base back to the plan,
+  // the joint PD (no base feedback) lets it go.
+  Plan pushed = plan;
+  pushed.v[0][1] += 0.1;
+  const TrackingReport policy = trackPlan(model, pushed, options);
+  options.feedback = TrackingFeedback::JointPd;
+  const TrackingReport pd = trackPlan(model, pushed, options);
+  ASSERT_TRUE(policy.completed && pd.completed);
+  EXPECT_LT(baseOffset(policy.executed, plan), 1e-3) << "m";
+  EXPECT_GT(baseOffset(pd.executed, plan), 0.03) << "m";
+  // Without gains there is no policy to execute.
+  Plan without = plan;
+  without.feedback.clear();
+  options.feedback = TrackingFeedback::Policy;
+  EXPECT_THROW(trackPlan(model, without, options), std::invalid_argument);
+}
+
+TEST(Tracking, PolicyLoopsStartFromWhereTheLastLoopEnded) {
+  const Model& model = anymal();
+  const Plan plan = optimizedStand(0.5);
+  TrackingOptions options;
+  options.feedback = TrackingFeedback::Policy;
+  options.loops = 3;
+  const TrackingReport r = trackPlan(model, plan, options);
+  EXPECT_TRUE(r.completed);
+  EXPECT_FALSE(r.failed());
+  ASSERT_EQ(r.task.loops.size(), 3u);
+  EXPECT_LT(r.task.executedTotal.displacement.norm(), 0.01) << "m: standing, loop after loop";
 }
 
 TEST(Tracking, RejectsOptionsAndPlansThatDoNotFit) {

@@ -6,6 +6,7 @@
 
 #include <Eigen/LU>
 
+#include "glissade/solver/feedback_policy.hpp"
 #include "glissade/solver/ilqr.hpp"
 #include "glissade/solver/linear_quadratic_problem.hpp"
 #include "glissade/solver/riccati.hpp"
@@ -209,6 +210,85 @@ TEST(LqrTest, FiniteDifferencesReproduceTheExactLinearization) {
   p.linearizeTerminal(x, *ws, exactN);
   ASSERT_TRUE(testing::finiteDifferenceTerminal(p, x, *ws, fdN));
   EXPECT_LT((fdN.lx - exactN.lx).lpNorm<Eigen::Infinity>(), 1e-7);
+}
+
+// The textbook LQR recursion with the cross term S (u^T S x): the optimal gains K_n of the problem.
+std::vector<MatrixXd> lqrGains(const LinearQuadraticProblem& p) {
+  const int N = p.horizon();
+  std::vector<MatrixXd> K(N);
+  MatrixXd P = p.terminal.Q;
+  for (int n = N - 1; n >= 0; --n) {
+    const LinearQuadraticProblem::Knot& k = p.knots[n];
+    const MatrixXd H = k.R + k.B.transpose() * P * k.B, G = k.S + k.B.transpose() * P * k.A;
+    K[n] = -H.fullPivLu().solve(G);
+    P = k.Q + k.A.transpose() * P * k.A + G.transpose() * K[n];
+    P = 0.5 * (P + P.transpose()).eval();
+  }
+  return K;
+}
+
+TEST(LqrTest, ThePolicyAtTheSolutionIsTheLqrPolicyAndSolvesEveryOtherStart) {
+  const int nx = 6, nu = 3, N = 20;
+  const LinearQuadraticProblem p = LinearQuadraticProblem::random(nx, nu, N, 7);
+  const VectorXd x0 = randomState(nx, 8);
+  for (int threads : {1, 2}) {
+    SolverOptions o = exactOptions(threads);
+    o.maxIterations = 5;
+    IlqrSolver solver(p, o);
+    ASSERT_TRUE(converged(solver.solve(x0, {randomControls(nu, N, 9, 1.0)})));
+    ASSERT_TRUE(solver.computePolicy(0.0));
+    const std::vector<MatrixXd> exact = lqrGains(p);
+    for (int n = 0; n < N; ++n)
+      EXPECT_LT((solver.Ks()[n] - exact[n]).lpNorm<Eigen::Infinity>(), 1e-9 * exact[n].lpNorm<Eigen::Infinity>())
+          << "knot " << n;
+    // The policy u = us + K (x - xs) from another start is the optimum from that start (the KKT
+    // solution): the law of solver/feedback_policy.hpp at every knot.
+    const FeedbackPolicy policy{{solver.xs().begin(), solver.xs().end()},
+                                {solver.us().begin(), solver.us().end()},
+                                {solver.Ks().begin(), solver.Ks().end()}};
+    FeedbackLaw law(p);
+    const VectorXd start = x0 + randomState(nx, 10);
+    const Trajectory optimum = solveKkt(p, start);
+    std::vector<VectorXd> xs{start}, us;
+    for (int n = 0; n < N; ++n) {
+      VectorXd u(nu);
+      law.control(policy, n, xs.back(), u);
+      const LinearQuadraticProblem::Knot& k = p.knots[n];
+      us.push_back(u);
+      xs.push_back(k.A * xs.back() + k.B * u + k.c);
+    }
+    EXPECT_LT(relativeError(us, optimum.us), 1e-9);
+    EXPECT_LT(relativeError(xs, optimum.xs), 1e-9);
+  }
+  // A regularized policy is softer; the solver's own mu does not change.
+  IlqrSolver solver(p, exactOptions(1));
+  solver.solve(x0, {randomControls(nu, N, 9, 1.0)});
+  const double mu = solver.regularization();
+  ASSERT_TRUE(solver.computePolicy(1e3));
+  EXPECT_EQ(solver.regularization(), mu);
+  EXPECT_LT(solver.Ks()[0].norm(), 0.1 * lqrGains(p)[0].norm());
+  EXPECT_THROW(solver.computePolicy(-1.0), std::invalid_argument);
+}
+
+TEST(LqrTest, TheRegulatorGainsAreTheLqrGainsAtAnyPoint) {
+  // A linear-quadratic problem has the same quadratic model everywhere: the regulator about any
+  // constant trajectory is the LQR.
+  const LinearQuadraticProblem p = LinearQuadraticProblem::random(5, 2, 15, 11);
+  const std::vector<MatrixXd> exact = lqrGains(p);
+  for (std::uint32_t seed : {12u, 13u}) {
+    std::vector<MatrixXd> Ks;
+    ASSERT_TRUE(regulatorGains(p, randomState(5, seed), randomState(2, seed + 1), 0.0, Ks));
+    ASSERT_EQ(Ks.size(), exact.size());
+    for (std::size_t n = 0; n < Ks.size(); ++n)
+      EXPECT_LT((Ks[n] - exact[n]).lpNorm<Eigen::Infinity>(), 1e-9 * exact[n].lpNorm<Eigen::Infinity>()) << "knot " << n;
+  }
+  // A problem whose control Hessian is not positive definite has no regulator: zero gains.
+  LinearQuadraticProblem indefinite = p;
+  for (LinearQuadraticProblem::Knot& k : indefinite.knots) k.R = -MatrixXd::Identity(2, 2) * 100.0;
+  std::vector<MatrixXd> Ks;
+  EXPECT_FALSE(regulatorGains(indefinite, randomState(5, 14), randomState(2, 15), 0.0, Ks));
+  ASSERT_EQ(Ks.size(), exact.size());
+  for (const MatrixXd& K : Ks) EXPECT_EQ(K.norm(), 0.0);
 }
 
 }  // namespace

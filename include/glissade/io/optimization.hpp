@@ -7,6 +7,7 @@
 // the initial cost, step, regularization, expected and actual decrease, phase times), and the task
 // metrics of problem/plan.hpp (base displacement and yaw, lift-offs per contact, clearance, slip
 // distance, cone violation, penetration, flight, COM-COP deviation).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,8 @@ struct OptimizationOutcome {
   Plan plan;
   PlanMetrics metrics;
   StandingGains guessGains;      ///< the joint PD of the guess' closed-loop rollout
+  /// mu of the plan's feedback gains (IlqrSolver::computePolicy); none when the plan has none.
+  std::optional<double> policyRegularization;
   /// Failed outcomes: where the failing rollout (the solver's for FailedInitialRollout, else the
   /// plan) left the robot's physical states (problem/rollout_diagnosis.hpp), and the likely cause
   /// in words; empty otherwise.
@@ -50,7 +53,11 @@ struct OptimizationOutcome {
 
 /// The scenario's optimal control problem: its model, stepper options, cost stacks and N knots.
 StageProblem scenarioProblem(const Scenario& scenario);
-/// The scenario's initial guess (initial_guess) from its initial state x0.
+/// The scenario's initial guess (initial_guess) from its initial state x0. For `balance` the
+/// gravity-compensating guess whose closed-loop first rollout uses the scenario problem's own
+/// regulator at x0 (solver/feedback_policy.hpp regulatorGains: the LQR of the scenario's costs
+/// and dynamics linearized at the standing state) instead of the joint PD, which holds robots the
+/// joint PD cannot (a point-footed biped); where that linearization fails it keeps the joint PD.
 StandingGuess scenarioGuess(const Scenario& scenario);
 /// The scenario's solver options with the overrides of `options` (maxIterations, threads).
 SolverOptions scenarioSolverOptions(const Scenario& scenario, const OptimizeOptions& options);

@@ -20,6 +20,8 @@
 //                                     tangential parts of forces and velocities are taken with it)
 //   gaps[N][nc]                       sphere-to-ground gap at the step's midpoint [m]
 //   contact[N][nc]                    "open" | "stick" | "slip"
+//   feedback[N][nu][2 nv]             optional: the gains of the optimizer's policy on the applied
+//                                     torque (Plan::feedback) [N m per unit of x (-) x_ref]
 // Written atomically. The reader also takes "glissade-plan-1" files of earlier versions (feet
 // instead of contacts: robot.feet, foot_positions, foot_forces, foot_velocities, a flat ground at
 // contact_model.ground_height).
@@ -48,7 +50,8 @@ struct LoadedPlan {
 /// key or a wrong type, dt or mu outside a scenario's ranges, knots not in [1, kMaxKnots], a row
 /// count that is not knots (+ 1), rows of different widths (q 7 + nu, v 6 + nu, u and control nu,
 /// every contact row the same nc >= 1), a number that is not finite or past kMaxInputMagnitude,
-/// a contact mode other than open, stick or slip. (Whether the plan fits a robot is the
+/// a contact mode other than open, stick or slip, a feedback that is not knots matrices of nu rows
+/// of 2 nv numbers. (Whether the plan fits a robot is the
 /// reader's check, e.g. sim/tracking.hpp checkPlanFits.)
 LoadedPlan readPlanJson(const std::string& path);
 

@@ -18,7 +18,7 @@
 //     {base_position: [x, y, z], base_yaw: deg, joints: {name: rad},          # joints within their limits
 //      base_linear_velocity: [3] (base frame), base_angular_velocity: [3], joint_velocities: {name: rad/s}}
 //     (the limits on these values, and on the contact coefficients, are below: kMaxDistanceInRobotSizes ...)
-//   initial_guess: gravity_compensation  # or zero (paper III-A)
+//   initial_guess: gravity_compensation  # or zero (paper III-A), or balance (io/optimization.hpp)
 //   length_unit: m                       # or leg_length: the costs' lengths (base displacements,
 //                                        # contact heights, clearances; linear velocity commands
 //                                        # per second) in the robot's leg length (Model::legLength),
@@ -49,7 +49,8 @@
 //     Term names are unique within the running and within the terminal costs.
 //   solver: {max_iterations, threads, cost_tolerance, expected_decrease_tolerance,
 //            regularization_initial, regularization_min, regularization_max, line_search_trials,
-//            stationary_window, stationary_tolerance, control_step_tolerance}   (solver/ilqr.hpp)
+//            stationary_window, stationary_tolerance, control_step_tolerance,
+//            policy_regularization}   (solver/ilqr.hpp)
 //   mpc:                                 # optional: receding-horizon settings (glissade mpc, mpc/mpc.hpp)
 //     update_period: 0.01                # [s] between solver updates, a multiple of dt and of 1/plant_rate, <= 10 s
 //     plant_rate: 400                    # [Hz] control rate of the simulated robot, in [1, 1e5]

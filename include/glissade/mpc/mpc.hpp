@@ -20,11 +20,9 @@
 // problem's time-windowed terms and schedules are evaluated in absolute time while the horizon
 // recedes (knot n of an update at time t_k lies at t_k + n dt).
 //
-// Control between updates, at time sigma >= 0 since the last update and measured state x:
-//   n = min(floor(sigma / dt), N - 1), a = sigma / dt - n,
-//   x_ref = xs[n] (+) a (xs[n+1] (-) xs[n])                 (the plan interpolated on the manifold)
-//   u     = us[n] + Ks[n] (x (-) x_ref)                     (the solver's feedback convention:
-//                                                            dx = difference(x_ref, x), x = x_ref (+) dx)
+// Control between updates, at time sigma >= 0 since the last update and measured state x: the
+// policy's law (solver/feedback_policy.hpp) at sigma / dt knots,
+//   x_ref = xs[n] (+) a (xs[n+1] (-) xs[n]),   u = us[n] + Ks[n] (x (-) x_ref).
 // u is the problem's control; what the plant applies (saturation, clipping) is the caller's
 // mapping (mpc/mpc_simulation.hpp). At sigma = 0 the measured state is the plan's first state, so
 // u = us[0].
@@ -39,19 +37,14 @@
 #include <Eigen/Core>
 
 #include "glissade/problem/shooting_problem.hpp"
+#include "glissade/solver/feedback_policy.hpp"
 #include "glissade/solver/ilqr.hpp"
 
 namespace glissade {
 
-/// The plan the controller follows between updates (layout above).
-struct MpcPolicy {
-  std::vector<Eigen::VectorXd> xs;  ///< N + 1 states (nx)
-  std::vector<Eigen::VectorXd> us;  ///< N controls before saturation (nu)
-  std::vector<Eigen::MatrixXd> Ks;  ///< N gains (nu x ndx)
-};
-
 /// Step 1 above, in place (forward copies; no allocation). knots >= 0; 0 leaves it unchanged.
-void shiftPolicy(MpcPolicy& policy, int knots);
+/// The policy's us are the problem's controls (before saturation).
+void shiftPolicy(FeedbackPolicy& policy, int knots);
 
 /// Outcome of one update.
 struct MpcUpdate {
@@ -80,7 +73,7 @@ class MpcController {
   /// measured state x (above).
   void control(double sinceUpdate, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> u);
 
-  const MpcPolicy& policy() const { return policy_; }
+  const FeedbackPolicy& policy() const { return policy_; }
   const MpcUpdate& lastUpdate() const { return last_; }
   const IlqrSolver& solver() const { return solver_; }
   const ShootingProblem& problem() const { return problem_; }
@@ -92,11 +85,11 @@ class MpcController {
 
   ShootingProblem& problem_;
   IlqrSolver solver_;
-  MpcPolicy policy_;
+  FeedbackPolicy policy_;
   MpcUpdate last_;
   double startTime_ = 0.0;  // t0 of initialize()
   long knots_ = 0;          // knots elapsed since then
-  Eigen::VectorXd segment_, xRef_, dx_;  // control() scratch
+  FeedbackLaw law_;
 };
 
 }  // namespace glissade

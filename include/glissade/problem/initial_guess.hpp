@@ -42,7 +42,10 @@
 
 namespace glissade {
 
-enum class InitialGuess { Zero, GravityCompensation };
+/// Balance: the gravity-compensating controls rolled out with the problem's own regulator gains
+/// instead of the joint PD; it needs the problem, so it is made above this layer (scenarioGuess,
+/// io/optimization.hpp), and standingGuess gives the gravity-compensating guess for it.
+enum class InitialGuess { Zero, GravityCompensation, Balance };
 
 /// Gap below which a contact point supports the robot in the standing guess [m].
 inline constexpr double kSupportGap = 0.01;

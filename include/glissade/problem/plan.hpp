@@ -11,6 +11,7 @@
 //   Slip   loaded and sliding (regime slide, or tangential speed >= slipSpeed at a regime boundary;
 //          without a regime (a simulator's contacts) tangential speed >= slipSpeed)
 #include <optional>
+#include <span>
 #include <vector>
 
 #include <Eigen/Core>
@@ -50,15 +51,21 @@ struct Plan {
   std::vector<Eigen::VectorXd> gaps;        ///< N: gap at the step's midpoint [m]
   std::vector<std::vector<ContactMode>> modes;  ///< N x ncontacts
   std::vector<StepStatus> status;           ///< N
+  /// N gains on the applied torque (nu x 2 nv), or none: the optimizer's feedback policy around
+  /// this plan (solver/feedback_policy.hpp) mapped through the input saturation,
+  /// feedback[n] = diag(d u_hat / d u at control[n]) K_n, so that the torque the plan's policy
+  /// applies at the deviation dx = x (-) x_ref is u[n] + feedback[n] dx to first order.
+  std::vector<Eigen::MatrixXd> feedback;
   int knots() const { return static_cast<int>(u.size()); }
 };
 
 /// The first step (or knot) at which the plan holds a non-finite number, or -1 when it holds none.
 int firstNonFiniteStep(const Plan& plan);
 
-/// Simulates `controls` from x0 with `stepper` and records everything above.
+/// Simulates `controls` from x0 with `stepper` and records everything above; with `gains` (the
+/// policy's K_n on the controls, one per control, nu x 2 nv) also the feedback.
 Plan rolloutPlan(const Stepper& stepper, const Eigen::VectorXd& x0, const std::vector<Eigen::VectorXd>& controls,
-                 const ContactClassification& classification = {});
+                 const ContactClassification& classification = {}, std::span<const Eigen::MatrixXd> gains = {});
 
 /// One interval during which a contact point is open and rises above liftOffGap.
 struct LiftOff {

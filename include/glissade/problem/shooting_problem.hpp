@@ -37,6 +37,8 @@
 
 #include <Eigen/Core>
 
+#include "glissade/model/state_manifold.hpp"
+
 namespace glissade {
 
 /// Per-thread scratch memory of a problem. Problems derive from it and cast back in their methods.
@@ -70,15 +72,10 @@ struct TerminalDerivatives {
   bool allFinite() const;
 };
 
-class ShootingProblem {
+/// The state manifold's nx, ndx, integrate and difference (model/state_manifold.hpp) plus the
+/// stages: dynamics, costs and their derivatives.
+class ShootingProblem : public StateManifold {
  public:
-  using ConstVectorRef = Eigen::Ref<const Eigen::VectorXd>;
-  using VectorRef = Eigen::Ref<Eigen::VectorXd>;
-
-  virtual ~ShootingProblem() = default;
-
-  virtual int nx() const = 0;
-  virtual int ndx() const = 0;
   virtual int nu() const = 0;
   /// N: number of controls; the trajectory has N + 1 states.
   virtual int horizon() const = 0;
@@ -96,11 +93,6 @@ class ShootingProblem {
 
   /// Scratch memory for one thread.
   virtual std::unique_ptr<ProblemWorkspace> createWorkspace() const = 0;
-
-  /// out = x (+) dx. `out` never aliases `x`.
-  virtual void integrate(const ConstVectorRef& x, const ConstVectorRef& dx, VectorRef out) const = 0;
-  /// out = x1 (-) x0.
-  virtual void difference(const ConstVectorRef& x0, const ConstVectorRef& x1, VectorRef out) const = 0;
 
   /// Knot n: xnext = f_n(x, u) and cost = l_n(x, u); l_n's parts are added into `parts`.
   /// `xnext` never aliases `x`. Returns false on numerical failure.

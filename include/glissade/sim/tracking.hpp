@@ -6,11 +6,18 @@
 // Execution
 //   The plant starts at the plan's initial state x[0]. Every control period T (engine mujoco:
 //   1 / rate, rate * dt an integer; engine internal: the plan's dt) the controller reads the state,
-//   samples the reference at the current plan time and holds the clipped torque for T.
+//   computes the torque at the current plan time and holds it, clipped at the effort limits, for T.
+//   Feedback (TrackingFeedback):
+//     JointPd  the paper's controller (sim/tracking_controller.hpp): planned torque plus a joint PD
+//              on the interpolated joint references; no base feedback;
+//     Policy   the optimizer's feedback policy (Plan::feedback, solver/feedback_policy.hpp) on the
+//              whole state, base included: tau = u[n] + feedback[n] (x (-) x_ref(t)), x_ref the
+//              plan's states interpolated on the manifold, feedback[n] held over plan step n.
 //   With loops K > 1 the plan is replayed K times back to back: the joint references and torques
-//   repeat (the controller has no base feedback, so re-anchoring the base changes only what the
-//   execution is compared with: loop k is compared with the plan moved to the base pose the loop
-//   started from). The run stops at the end of the plan step in which the robot fell, and
+//   repeat, and loop k is compared with the plan moved to the base pose the loop started from
+//   (horizontal position and heading). With JointPd that changes only what the execution is
+//   compared with; with Policy the policy's reference states are moved the same way, so the base
+//   feedback acts relative to where the loop started. The run stops at the end of the plan step in which the robot fell, and
 //   immediately if the simulation breaks down.
 //
 // Task metric (Table I): the forward displacement (along the initial heading) or the turned angle
@@ -52,10 +59,14 @@ struct FallBounds {
   double maxTilt = 45.0;           ///< [deg], in (0, 180)
 };
 
+enum class TrackingFeedback { JointPd, Policy };
+const char* toString(TrackingFeedback feedback);  ///< "joint_pd" | "policy"
+
 struct TrackingOptions {
   TrackingEngine engine = TrackingEngine::Mujoco;
+  TrackingFeedback feedback = TrackingFeedback::JointPd;  ///< Policy needs a plan with feedback gains
   double rate = 400.0;        ///< control rate of the mujoco engine [Hz]; rate * plan dt must be an integer
-  TrackingGains gains;        ///< nu entries each; empty kp and kd: TrackingGains::derived(model, control rate)
+  TrackingGains gains;        ///< JointPd: nu entries each; empty kp and kd: TrackingGains::derived(model, control rate)
   int loops = 1;              ///< replays of the plan, >= 1
   TaskMetric metric = TaskMetric::Auto;
   double turnRatio = 0.25;    ///< of the Auto rule (top of this file), > 0
@@ -144,7 +155,8 @@ struct TrackingReport {
   double controlRate = 0.0;  ///< [Hz]
   double timestep = 0.0;     ///< simulation step [s]
   int loops = 1;
-  TrackingGains gains;
+  TrackingFeedback feedback = TrackingFeedback::JointPd;
+  TrackingGains gains;       ///< of JointPd (empty with Policy)
   bool completed = false;    ///< ran to the end of the last loop
   bool fell = false;
   std::optional<double> fallTime;  ///< [s] first tick out of bounds
@@ -170,7 +182,8 @@ struct TrackingReport {
 };
 
 /// Executes `plan` on `model` (the plan's robot: checkPlanFits). Throws std::invalid_argument for
-/// out-of-range options and MujocoLoadError when MuJoCo rejects the model.
+/// out-of-range options or Policy feedback with a plan without gains, and MujocoLoadError when
+/// MuJoCo rejects the model.
 TrackingReport trackPlan(const Model& model, const Plan& plan, const TrackingOptions& options = {});
 
 /// Where the outputs came from, for the JSON header.

@@ -99,6 +99,9 @@ struct SolverOptions {
   int lineSearchMaxTrials = 10;              ///< [1, inf): trials per iteration (default down to alpha ~ 0.002)
   double armijo = 0.1;                       ///< [0, 1): fraction of the predicted decrease required
   bool speculativeLineSearch = true;         ///< roll out several trials concurrently on idle threads
+  /// [0, inf), units of l_uu (cost / control^2): mu of the feedback policy computed at the
+  /// solution (computePolicy) for executing the plan; docs/tracking.md has how it was chosen.
+  double policyRegularization = 0.02;
 };
 
 enum class SolverStatus {
@@ -191,6 +194,15 @@ class IlqrSolver {
   /// is xs(), us() and ks() is negligible). Zero after FailedRegularization in a backward pass.
   std::span<const Eigen::VectorXd> ks() const { return ks_; }
   std::span<const Eigen::MatrixXd> Ks() const { return Ks_; }
+  /// Linearizes every knot at xs(), us() and runs the backward pass there with mu =
+  /// `regularization` (>= 0, units of l_uu; regularization() is unchanged), so that ks() and Ks()
+  /// become the policy around the returned trajectory: the feedback to execute it with. (A solve's
+  /// last pass is around the trajectory before its last accepted step, with mu up to
+  /// regularizationMax when the solve ended at the end of the range.) A larger mu gives softer
+  /// gains: the policy of the same problem with every control's curvature raised by mu. Call after
+  /// a solve that did not fail. Returns false, with zero gains, when a linearization or the
+  /// factorization fails; throws std::invalid_argument for a negative or non-finite regularization.
+  bool computePolicy(double regularization);
   double cost() const { return nominal_.cost; }
   /// Cost of the initial rollout of the guess (+infinity when it failed).
   double initialCost() const { return initialCost_; }
