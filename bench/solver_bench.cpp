@@ -1,7 +1,7 @@
 // Solver timings at quadruped size: ndx = 36 (2 nv), nu = 12, N = 100 knots, on a random stable
 // linear-quadratic problem (solver/linear_quadratic_problem.hpp), so the problem's own cost is
 // negligible and the figures are the solver's; and the backward pass on the quadruped's own
-// linearization (the emerging-gait scenario at its standing guess).
+// linearization (the emerging-gait scenario at its standing guess); and one MPC update of walking.
 #include <benchmark/benchmark.h>
 
 #include <span>
@@ -10,6 +10,7 @@
 
 #include "glissade/io/optimization.hpp"
 #include "glissade/io/scenario.hpp"
+#include "glissade/mpc/mpc.hpp"
 #include "glissade/solver/ilqr.hpp"
 #include "glissade/solver/linear_quadratic_problem.hpp"
 #include "glissade/solver/riccati.hpp"
@@ -93,6 +94,31 @@ void BM_IlqrIteration(benchmark::State& state) {
   state.counters["per_knot"] = timePerKnot();
 }
 BENCHMARK(BM_IlqrIteration)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// One receding-horizon update of walking (scenarios/mpc_walk.yaml: ANYmal, 0.5 s horizon of 50
+// knots, one iteration, one thread, the planning problem with drift compensation off): shift by
+// one knot, iterate from the plan's predicted state, adopt. 100 updates (1 s of walking) run
+// before timing, then 300 timed ones, the walk's 1 s to 4 s.
+void BM_MpcWalkUpdate(benchmark::State& state) {
+  glissade::Scenario scenario = glissade::loadScenario(std::string(GLISSADE_SOURCE_DIR) + "/scenarios/mpc_walk.yaml");
+  scenario.stepper.contact.driftCompensation = false;
+  glissade::StageProblem problem = glissade::scenarioProblem(scenario);
+  glissade::MpcController controller(problem, glissade::scenarioSolverOptions(scenario, {}));
+  const glissade::StandingGuess guess = glissade::scenarioGuess(scenario);
+  if (glissade::failed(controller.initialize(scenario.x0, {guess.us, guess.xs, guess.Ks})))
+    state.SkipWithError("the first solve failed");
+  Eigen::VectorXd x = controller.policy().xs[1];
+  for (int k = 0; k < 100; ++k) {
+    controller.update(x, 1);
+    x = controller.policy().xs[1];
+  }
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(controller.update(x, 1).cost);
+    x = controller.policy().xs[1];
+  }
+  state.counters["updates_per_s"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_MpcWalkUpdate)->Iterations(300)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 // Latency of a fork-join over N + 1 empty tasks (the linearization's dispatch).
 void BM_ThreadPoolDispatch(benchmark::State& state) {

@@ -72,6 +72,7 @@ void bindSim(py::module_& m) {
       .def_readonly("completed", &MpcReport::completed)
       .def_readonly("fell", &MpcReport::fell)
       .def_readonly("failed_updates", &MpcReport::failedUpdates)
+      .def_readonly("dropped_updates", &MpcReport::droppedUpdates, "slots whose update was dropped: the previous plan was still pending (mpc.delay)")
       .def_property_readonly("updates", [](const MpcReport& r) { return r.updates.size(); })
       .def_property_readonly("max_deviation", [](const MpcReport& r) { return r.recovery.peakDeviation; }, "[m]")
       .def_property_readonly("compute_ms", [](const MpcReport& r) {

@@ -233,9 +233,18 @@ class ScenarioParser {
 
   MpcSettings mpc(const YAML::Node& n, double dt) const {
     const std::string k = "mpc";
-    y_.checkKeys(n, k, {"update_period", "plant_rate", "duration", "disturbances"});
+    y_.checkKeys(n, k, {"update_period", "plant_rate", "iterations_per_update", "delay", "duration", "disturbances"});
     MpcSettings m;
     m.present = true;
+    if (n["iterations_per_update"])
+      m.iterationsPerUpdate =
+          y_.integer(n["iterations_per_update"], "mpc.iterations_per_update", 1, kMaxIterationsPerUpdate);
+    if (const YAML::Node d = n["delay"]) {
+      if (d.IsScalar() && d.Scalar() == "measured")
+        m.measuredDelay = true;
+      else
+        m.delay = y_.inRange(d, "mpc.delay", 0.0, kMaxUpdatePeriod);
+    }
     if (n["plant_rate"]) m.plantRate = y_.inRange(n["plant_rate"], "mpc.plant_rate", 1.0, kMaxPlantRate);
     if (n["update_period"]) m.updatePeriod = y_.positive(n["update_period"], "mpc.update_period");
     if (m.updatePeriod > kMaxUpdatePeriod)

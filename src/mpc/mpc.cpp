@@ -26,8 +26,9 @@ void shiftPolicy(FeedbackPolicy& policy, int knots) {
   shiftForward(policy.Ks, knots);
 }
 
-MpcController::MpcController(ShootingProblem& problem, const SolverOptions& solver)
-    : problem_(problem), solver_(problem, solver), law_(problem) {
+MpcController::MpcController(ShootingProblem& problem, const SolverOptions& solver, int iterationsPerUpdate)
+    : problem_(problem), solver_(problem, solver), law_(problem), iterationsPerUpdate_(iterationsPerUpdate) {
+  if (iterationsPerUpdate < 1) throw std::invalid_argument("MpcController: iterationsPerUpdate must be >= 1");
   const int N = problem.horizon();
   policy_.xs.assign(N + 1, Eigen::VectorXd::Zero(problem.nx()));
   policy_.us.assign(N, Eigen::VectorXd::Zero(problem.nu()));
@@ -55,6 +56,9 @@ const MpcUpdate& MpcController::update(const Eigen::Ref<const Eigen::VectorXd>& 
   knots_ += elapsedKnots;
   problem_.setStartTime(startTime_ + static_cast<double>(knots_) * problem_.timeStep());
   last_.status = solver_.iterate(x, WarmStart{policy_.us, policy_.xs, policy_.Ks});
+  last_.iterations = 1;
+  for (; last_.iterations < iterationsPerUpdate_ && !failed(last_.status) && !converged(last_.status); ++last_.iterations)
+    last_.status = solver_.iterate(x, WarmStart{solver_.us(), solver_.xs(), solver_.Ks()});
   last_.adopted = !failed(last_.status);
   if (last_.adopted) adopt();
   last_.computeMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -46,13 +46,16 @@ Vec3 activeForce(const std::vector<BaseDisturbance>& disturbances, double t) {
 ComputeReport computeReport(const std::vector<MpcUpdateRecord>& updates, double period) {
   ComputeReport c;
   std::vector<double> ms;
+  int run = 0;
   for (const MpcUpdateRecord& r : updates) {
+    if (r.dropped) continue;
+    ++run;
     ms.push_back(r.update.computeMs);
     c.overruns += r.update.computeMs > 1e3 * period;
   }
   c.ms = summarize(std::move(ms));
-  c.realtimeShare = updates.empty() ? 0.0 : 1.0 - static_cast<double>(c.overruns) / updates.size();
-  c.keptUp = !updates.empty() && c.realtimeShare >= 0.95;
+  c.realtimeShare = run == 0 ? 0.0 : 1.0 - static_cast<double>(c.overruns) / run;
+  c.keptUp = run > 0 && c.realtimeShare >= 0.95;
   return c;
 }
 
@@ -170,12 +173,15 @@ MpcReport runMpc(const Scenario& scenario, const MpcRunOptions& options) {
   const Stepper& stepper = problem.stepper();
   OptimizeOptions solverOverrides;
   solverOverrides.threads = options.threads;
-  MpcController controller(problem, scenarioSolverOptions(planning, solverOverrides));
+  MpcController controller(problem, scenarioSolverOptions(planning, solverOverrides), settings.iterationsPerUpdate);
 
   MpcReport r;
   r.engine = options.engine;
   r.plantRate = settings.plantRate;
   r.updatePeriod = period;
+  r.iterationsPerUpdate = settings.iterationsPerUpdate;
+  r.delay = settings.delay;
+  r.measuredDelay = settings.measuredDelay;
   r.duration = duration;
   r.horizon = scenario.horizon;
   r.dt = dt;
@@ -221,6 +227,13 @@ MpcReport runMpc(const Scenario& scenario, const MpcRunOptions& options) {
   StepperData stepperData = stepper.createData();
   long saturated = 0, total = 0;
   int done = 0;
+  // The policy acting on the plant, planned from the measurement at update slot activeSlot; a
+  // newer plan is pending from its measurement until `delay` has passed (none with delay 0).
+  FeedbackPolicy active = controller.policy();
+  FeedbackLaw law(problem);
+  int activeSlot = 0, pendingSlot = 0, lastUpdate = 0;
+  bool pending = false;
+  double applyAt = 0.0;
 
   for (int k = 0; k < updates && !r.fell && !r.diverged; ++k) {
     const double tk = k * period;
@@ -231,11 +244,21 @@ MpcReport runMpc(const Scenario& scenario, const MpcRunOptions& options) {
     MpcUpdateRecord& rec = r.updates[k];
     rec.index = k;
     rec.time = tk;
-    rec.update = controller.update(x, k > 0 ? shift : 0);
+    if (pending) {
+      rec.dropped = true;  // the previous update's plan is not acting yet: no update in this slot
+      ++r.droppedUpdates;
+    } else {
+      rec.update = controller.update(x, shift * (k - lastUpdate));
+      lastUpdate = k;
+      const double delay = settings.measuredDelay ? 1e-3 * rec.update.computeMs : settings.delay;
+      applyAt = tk + std::ceil(delay / tick - 1e-9) * tick;
+      pending = true;
+      pendingSlot = k;
+    }
     plannedContacts(stepper, stepperData, controller.policy(), next, rec.plannedContactForces, rec.plannedContactNormals);
     rec.baseForce = activeForce(settings.disturbances, tk);
     rec.deviation = (basePositions[k] - scenario.x0.head<3>()).norm();
-    r.failedUpdates += !rec.update.adopted;
+    r.failedUpdates += !rec.dropped && !rec.update.adopted;
     if (options.progress) options.progress(rec);
 
     for (int j = 0; j < ticks; ++j) {
@@ -246,7 +269,12 @@ MpcReport runMpc(const Scenario& scenario, const MpcRunOptions& options) {
         r.fallTime = tk + j * tick;
         r.fallReason = posture.height < fallHeight ? "base height" : "tilt";
       }
-      controller.control(j * tick, xm, control);
+      if (pending && tk + j * tick >= applyAt - 1e-9 * tick) {
+        active = controller.policy();
+        activeSlot = pendingSlot;
+        pending = false;
+      }
+      law.control(active, ((k - activeSlot) * period + j * tick) / dt, xm, control);
       saturated += appliedTorque(stepper, control, uHat, tau);
       ++total;
       plant->setBaseForce(activeForce(settings.disturbances, tk + j * tick));
@@ -326,6 +354,8 @@ std::string mpcSummaryToJson(const Scenario& scenario, const MpcReport& r) {
                         {"wall_time", r.initialSolveSeconds}};
   j["updates"] = r.updates.size();
   j["failed_updates"] = r.failedUpdates;
+  j["dropped_updates"] = r.droppedUpdates;
+  j["delay"] = r.measuredDelay ? json("measured") : json(r.delay);
   j["completed"] = r.completed;
   j["fell"] = r.fell;
   j["diverged"] = r.diverged;
@@ -362,12 +392,13 @@ ResultFiles mpcResultFiles(const std::string& directory, const Scenario& scenari
   json j = json::parse(planToJson(model, r.executed, {scenario.name, robot}));
   json time = json::array(), ms = json::array(), cost = json::array(), status = json::array(), adopted = json::array(),
        step = json::array(), trials = json::array(), force = json::array(), deviation = json::array(),
-       planned = json::array();
+       planned = json::array(), dropped = json::array();
   for (const MpcUpdateRecord& u : r.updates) {
+    dropped.push_back(u.dropped);
     time.push_back(u.time);
     ms.push_back(u.update.computeMs);
     cost.push_back(finiteOrNull(u.update.cost));
-    status.push_back(toString(u.update.status));
+    status.push_back(u.dropped ? "dropped" : toString(u.update.status));
     adopted.push_back(u.update.adopted);
     step.push_back(u.update.stepSize);
     trials.push_back(u.update.lineSearchTrials);
@@ -379,12 +410,14 @@ ResultFiles mpcResultFiles(const std::string& directory, const Scenario& scenari
   }
   j["mpc"] = {{"update_period", r.updatePeriod},
               {"plant_rate", r.plantRate},
-              {"iterations_per_update", 1},
+              {"iterations_per_update", r.iterationsPerUpdate},
+              {"delay", r.measuredDelay ? json("measured") : json(r.delay)},
               {"time", time},
               {"compute_ms", ms},
               {"cost", cost},
               {"status", status},
               {"adopted", adopted},
+              {"dropped", dropped},
               {"step", step},
               {"line_search_trials", trials},
               {"base_force", force},

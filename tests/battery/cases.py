@@ -389,6 +389,10 @@ def mpc_key_cases():
         add("update-period-" + id, "mpc.update_period", v, key)
     for id, v in [("zero", 0), ("1e6", 1e6), ("nan", Raw(".nan")), ("negative", -100)]:
         add("plant-rate-" + id, "mpc.plant_rate", v, "mpc.plant_rate")
+    for id, v in [("zero", 0), ("101", 101), ("fraction", 1.5), ("text", "twice")]:
+        add("iterations-per-update-" + id, "mpc.iterations_per_update", v, "mpc.iterations_per_update")
+    for id, v in [("negative", -0.01), ("11", 11), ("text", "late"), ("nan", Raw(".nan"))]:
+        add("delay-" + id, "mpc.delay", v, "mpc.delay")
     for id, v in [("zero", 0), ("1e7", 1e7), ("hour-plus", 4000), ("text", "long"), ("inf", Raw(".inf"))]:
         add("duration-" + id, "mpc.duration", v, "mpc.duration")
     add("ticks", "mpc", {"update_period": 0.01, "plant_rate": 100000, "duration": 1000}, "mpc.duration",

@@ -6,3 +6,5 @@ glissade_add_test(NAME test_mpc_push_recovery SOURCES test_push_recovery.cpp LIB
   LABELS acceptance TIMEOUT 600)
 glissade_add_test(NAME test_mpc_time_windows SOURCES test_time_windows.cpp LIBS glissade_mpc
   LABELS acceptance TIMEOUT 600)
+glissade_add_test(NAME test_mpc_walking SOURCES test_walking.cpp LIBS glissade_mpc
+  LABELS acceptance TIMEOUT 600)

@@ -94,6 +94,27 @@ TEST(MpcController, WorksOnAnyProblemAndAdvancesItsStartTime) {
   EXPECT_TRUE(u.isApprox(controller.policy().us[0], 1e-12));
 }
 
+TEST(MpcController, SeveralIterationsPerUpdateStopWhenTheSolveConverges) {
+  // A linear-quadratic problem: the first iteration of an update from a moved state is the exact
+  // Newton step (the optimum), the second finds nothing left to gain and converges.
+  LinearQuadraticProblem problem = LinearQuadraticProblem::random(4, 2, 20, 7);
+  SolverOptions options;
+  options.threads = 1;
+  options.regularizationInitial = 0.0;
+  MpcController one(problem, options), three(problem, options, 3);
+  const Eigen::VectorXd x0 = Eigen::VectorXd::LinSpaced(4, -1.0, 1.0);
+  ASSERT_FALSE(failed(one.initialize(x0, WarmStart{})));
+  ASSERT_FALSE(failed(three.initialize(x0, WarmStart{})));
+  const Eigen::VectorXd moved = one.policy().xs[1] + Eigen::VectorXd::Constant(4, 0.3);
+  EXPECT_EQ(one.update(moved, 1).iterations, 1);
+  const MpcUpdate& u = three.update(moved, 1);
+  EXPECT_EQ(u.iterations, 2);
+  EXPECT_EQ(u.status, SolverStatus::ConvergedExpectedDecrease);
+  EXPECT_TRUE(u.adopted);
+  EXPECT_NEAR(u.cost, one.lastUpdate().cost, 1e-9 * std::abs(u.cost)) << "one Newton step is the optimum";
+  EXPECT_THROW(MpcController(problem, options, 0), std::invalid_argument);
+}
+
 TEST(MpcController, UpdateAndControlDoNotAllocate) {
   Scenario s = pushRecovery();
   s.stepper.contact.driftCompensation = false;
@@ -162,13 +183,19 @@ TEST(Plants, BaseForceMovesTheRobotAlike) {
   EXPECT_NEAR(stepper.state()[1], x[1], 1e-9);
 }
 
-TEST(MpcSimulation, InternalEngineHoldsStill) {
+// 0.5 s of push_recovery.yaml without its push on our own stepper, with `delay` (mpc.delay).
+MpcReport standingStill(double delay = 0.0) {
   MpcRunOptions options;
   options.engine = TrackingEngine::Internal;
   options.duration = 0.5;
   Scenario s = pushRecovery();
   s.mpc.disturbances.clear();
-  const MpcReport r = runMpc(s, options);
+  s.mpc.delay = delay;
+  return runMpc(s, options);
+}
+
+TEST(MpcSimulation, InternalEngineHoldsStill) {
+  const MpcReport r = standingStill();
   EXPECT_TRUE(r.completed);
   EXPECT_FALSE(r.failed());
   EXPECT_EQ(r.updates.size(), 50u);
@@ -177,6 +204,24 @@ TEST(MpcSimulation, InternalEngineHoldsStill) {
   EXPECT_LT(r.recovery.peakDeviation, 0.001);
   for (const ContactLoadReport& f : r.contacts) EXPECT_EQ(f.longestUnloaded, 0) << f.contact;
   for (const MpcUpdateRecord& u : r.updates) EXPECT_TRUE(std::isfinite(u.update.cost));
+}
+
+TEST(MpcSimulation, APlanStillPendingDropsTheNextUpdateAndThePlantRunsOn) {
+  const MpcReport immediate = standingStill();
+  // 5 ms (under the 10 ms period): every update runs, its plan acting half a period late.
+  const MpcReport late = standingStill(0.005);
+  EXPECT_EQ(late.droppedUpdates, 0);
+  EXPECT_NE(late.executed.q.back(), immediate.executed.q.back()) << "the delay changes the motion";
+  // 15 ms: each plan is still pending at the next slot, so every other update is dropped.
+  const MpcReport r = standingStill(0.015);
+  EXPECT_TRUE(r.completed);
+  EXPECT_FALSE(r.failed());
+  ASSERT_EQ(r.updates.size(), 50u);
+  EXPECT_EQ(r.droppedUpdates, 25);
+  for (std::size_t k = 0; k < r.updates.size(); ++k) EXPECT_EQ(r.updates[k].dropped, k % 2 == 1) << "slot " << k;
+  EXPECT_EQ(r.executed.knots(), 50) << "the plant ran through every slot";
+  EXPECT_EQ(r.failedUpdates, 0);
+  EXPECT_LT(r.recovery.peakDeviation, 0.001);
 }
 
 }  // namespace

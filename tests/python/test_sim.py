@@ -88,7 +88,10 @@ def test_mpc_holds_the_robot_up_as_the_push_starts(engine):
     options.duration = 0.8  # the push starts at 0.5 s
     report = glissade.run_mpc(scenario, options)
     assert isinstance(report, glissade.MpcReport)
-    assert report.completed and not report.fell and report.failed_updates == 0
+    assert report.completed and not report.fell and report.failed_updates == 0 and report.dropped_updates == 0
     assert report.updates == 80 and len(report.compute_ms) == 80 and min(report.compute_ms) > 0
+    if engine == glissade.TrackingEngine.INTERNAL:  # each plan 15 ms late: every other update dropped
+        late = glissade.run_mpc(glissade.load_scenario(scenario_file("push_recovery"), {"mpc.delay": "0.015"}), options)
+        assert late.completed and not late.fell and late.dropped_updates == 40
     assert report.executed.knots == 80 and report.initial_plan.knots > 0
     assert 1e-3 < report.max_deviation < 0.1  # pushed aside, not over

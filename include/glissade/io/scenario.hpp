@@ -54,6 +54,9 @@
 //   mpc:                                 # optional: receding-horizon settings (glissade mpc, mpc/mpc.hpp)
 //     update_period: 0.01                # [s] between solver updates, a multiple of dt and of 1/plant_rate, <= 10 s
 //     plant_rate: 400                    # [Hz] control rate of the simulated robot, in [1, 1e5]
+//     iterations_per_update: 1           # solver iterations per update, in [1, 100]
+//     delay: 0                           # [s] from a measurement to its plan acting (<= 10 s), or
+//                                        # `measured`: the update's compute time (mpc_simulation.hpp)
 //     duration: 5.0                      # [s] > 0 simulated, <= 3600 s and <= 1e7 ticks at plant_rate
 //     disturbances:                      # external forces on the base (world frame, at the base
 //       - {force: [0, 80, 0], start: 1.0, duration: 1.0}   # body's COM): [N], [s] >= 0, [s] > 0
@@ -126,10 +129,14 @@ double robotSize(const Model& model);
 /// what is expected, for the message of the key or flag that set it.
 std::string simulatedWorkProblem(double duration, double rate);
 
+inline constexpr int kMaxIterationsPerUpdate = 100;      ///< mpc.iterations_per_update
 /// Receding-horizon settings (scenario key `mpc`).
 struct MpcSettings {
   bool present = false;       ///< the scenario has an `mpc` section
   double updatePeriod = 0.01; ///< [s] between solver updates, a multiple of the plant period and of dt
+  int iterationsPerUpdate = 1; ///< solver iterations per update, in [1, kMaxIterationsPerUpdate]
+  double delay = 0.0;         ///< [s] in [0, kMaxUpdatePeriod]: a new plan acts this long after its measurement
+  bool measuredDelay = false; ///< the delay is each update's own compute time (overrides `delay`)
   double plantRate = 400.0;   ///< [Hz]
   double duration = 5.0;      ///< [s] simulated
   std::vector<BaseDisturbance> disturbances;

@@ -10,7 +10,9 @@
 //      (the tail repeats the last state, control and gain);
 //   2. one IlqrSolver::iterate() from the measured state x with the shifted policy as warm start
 //      (closed-loop first rollout u_n = us_n + Ks_n (x_n (-) xs_n), then linearization, backward
-//      pass and line search: ilqr.hpp);
+//      pass and line search: ilqr.hpp); with iterationsPerUpdate I > 1, up to I - 1 more, each
+//      warm-started from the previous one's result (its rollout from x reproduces it), stopping
+//      early when one fails or converges;
 //   3. unless the iteration failed (failed(status)), the solver's xs, us, Ks become the policy;
 //      after a failure the shifted previous policy is kept.
 //   The compute time of an update is the wall time (steady_clock) of the three steps.
@@ -53,14 +55,15 @@ struct MpcUpdate {
   double cost = 0.0;          ///< J of the solver's trajectory (+inf after a failed initial rollout)
   double computeMs = 0.0;     ///< wall time of the update [ms]
   double stepSize = 0.0;      ///< accepted line-search step (0: none)
-  int lineSearchTrials = 0;
+  int lineSearchTrials = 0;   ///< of the last iteration
+  int iterations = 0;         ///< solver iterations run (1 .. iterationsPerUpdate)
 };
 
 class MpcController {
  public:
   /// `problem` must outlive the controller (its start time is the controller's to set). Throws
-  /// std::invalid_argument for invalid solver options.
-  MpcController(ShootingProblem& problem, const SolverOptions& solver);
+  /// std::invalid_argument for invalid solver options or iterationsPerUpdate < 1.
+  MpcController(ShootingProblem& problem, const SolverOptions& solver, int iterationsPerUpdate = 1);
   MpcController(const MpcController&) = delete;
   MpcController& operator=(const MpcController&) = delete;
 
@@ -90,6 +93,7 @@ class MpcController {
   double startTime_ = 0.0;  // t0 of initialize()
   long knots_ = 0;          // knots elapsed since then
   FeedbackLaw law_;
+  int iterationsPerUpdate_ = 1;
 };
 
 }  // namespace glissade

@@ -9,14 +9,21 @@
 // [1, 2) s acts on the knots of every update that fall in it.
 //
 // Loop, in simulated time; plant period T = 1 / plantRate, update period P (mpc settings):
-//   at t_k = k P, k = 0, 1, ...:  measure x = plant state; update(x, k > 0 ? P / dt : 0);
+//   at t_k = k P, k = 0, 1, ...:  measure x = plant state; update(x, knots since the last update);
 //   then for the P / T plant ticks j: base force = sum of the disturbances active at t_k + j T
 //   (start <= t < start + duration), u = control(j T, x_measured), tau = clip(u_hat(u)) (the
 //   saturation (7) when the scenario saturates its inputs, then the tracking controller's
 //   clipping to the effort limits), plant advance.
-// The computation is not inserted as a delay: the new policy acts from t_k. Whether the loop
-// would keep up on this machine is judged from the compute times: realtime share = fraction of
-// updates whose compute time is <= P; it keeps up when that share is >= 95% (the bar).
+// Delay (mpc.delay, default 0): the plan of the update at t_k acts from t_k + delay, rounded up to
+// a plant tick, with the delay fixed or the update's own measured compute time (`measured`);
+// until then the plant runs on the previous policy (its law at the time since its own
+// measurement), never waiting. A plan still pending at the next slot t_k' drops that slot's update
+// (counted as dropped, no iteration), so an update that takes longer than P delays the next one
+// instead of stalling the plant; the next update then shifts the policy by the knots elapsed
+// since the last one. With delay 0 the new policy acts from t_k, as if computed in no time.
+// Whether the loop would keep up on this machine is judged from the compute times: realtime share
+// = fraction of the updates run whose compute time is <= P; it keeps up when that share is >= 95%
+// (the bar).
 // Fall (checked at every tick, sim/tracking.hpp FallBounds): base height above the ground below
 // minHeightFraction of the initial one, or tilt above maxTilt; the run stops at the end of that
 // update, and at once when the simulation breaks down.
@@ -58,6 +65,7 @@ struct MpcUpdateRecord {
   Matrix3X plannedContactForces;    ///< 3 x nc [N], world: the policy's first step
   Matrix3X plannedContactNormals;   ///< 3 x nc: the ground normals of that step
   Vec3 baseForce = Vec3::Zero();    ///< disturbance at t_k [N]
+  bool dropped = false;             ///< no update in this slot: the last one's plan was still pending (update: empty)
   double deviation = 0.0;           ///< |p(t_k) - p0| [m]
 };
 
@@ -102,6 +110,9 @@ struct MpcReport {
   double plantRate = 0.0, updatePeriod = 0.0, duration = 0.0;  ///< [Hz], [s], [s] requested
   double horizon = 0.0, dt = 0.0;   ///< [s]
   int knots = 0, threads = 1;
+  int iterationsPerUpdate = 1;
+  double delay = 0.0;               ///< [s] (settings; see the loop above)
+  bool measuredDelay = false;
   SolverStatus initialStatus = SolverStatus::IterationLimit;
   int initialIterations = 0;
   double initialSolveSeconds = 0.0;
@@ -110,6 +121,7 @@ struct MpcReport {
   std::string fallReason;
   std::vector<MpcUpdateRecord> updates;
   int failedUpdates = 0;            ///< updates whose iteration failed (policy kept)
+  int droppedUpdates = 0;           ///< slots without an update: the previous plan was still pending
   double saturatedFraction = 0.0;   ///< of the ticks where clipping changed a torque
   Plan initialPlan;  ///< the first solve's plan from the initial state (what the loop starts from)
   Plan executed;
