@@ -13,6 +13,7 @@
 #include "glissade/io/input_error.hpp"
 #include "glissade/io/optimization.hpp"
 #include "glissade/io/plan_io.hpp"
+#include "glissade/problem/terms/base_velocity_term.hpp"
 #include "glissade/sim/mujoco_model.hpp"
 #include "glissade/sim/stepper_plant.hpp"
 #include "glissade/sim/tracking_controller.hpp"
@@ -257,6 +258,8 @@ MpcReport runMpc(const Scenario& scenario, const MpcRunOptions& options) {
     }
     plannedContacts(stepper, stepperData, controller.policy(), next, rec.plannedContactForces, rec.plannedContactNormals);
     rec.baseForce = activeForce(settings.disturbances, tk);
+    rec.baseTwist = headingFrameTwist(model, x);
+    rec.command = activeVelocityCommand(scenario.costs.running, tk);
     rec.deviation = (basePositions[k] - scenario.x0.head<3>()).norm();
     r.failedUpdates += !rec.dropped && !rec.update.adopted;
     if (options.progress) options.progress(rec);
@@ -392,9 +395,12 @@ ResultFiles mpcResultFiles(const std::string& directory, const Scenario& scenari
   json j = json::parse(planToJson(model, r.executed, {scenario.name, robot}));
   json time = json::array(), ms = json::array(), cost = json::array(), status = json::array(), adopted = json::array(),
        step = json::array(), trials = json::array(), force = json::array(), deviation = json::array(),
-       planned = json::array(), dropped = json::array();
+       planned = json::array(), dropped = json::array(), twist = json::array(), command = json::array();
+  const auto six = [](const Vec6& v) { return json(std::vector<double>(v.data(), v.data() + 6)); };
   for (const MpcUpdateRecord& u : r.updates) {
     dropped.push_back(u.dropped);
+    twist.push_back(six(u.baseTwist));
+    command.push_back(u.command ? six(*u.command) : json());
     time.push_back(u.time);
     ms.push_back(u.update.computeMs);
     cost.push_back(finiteOrNull(u.update.cost));
@@ -422,6 +428,8 @@ ResultFiles mpcResultFiles(const std::string& directory, const Scenario& scenari
               {"line_search_trials", trials},
               {"base_force", force},
               {"deviation", deviation},
+              {"base_twist", twist},
+              {"commanded_twist", command},
               {"planned_contact_forces", planned}};
   ResultFiles files(directory);
   files.set("mpc.json", j.dump(1) + "\n");

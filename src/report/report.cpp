@@ -1,5 +1,6 @@
 #include "glissade/report/report.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -26,7 +27,8 @@
 //              mean_iteration_rate, threads (those present), metrics, history {iteration[],
 //              normalized_cost[]}}                                             (from summary.json)
 //   executed  [{name, file, dt, knots, time, q, body_positions, contact_positions, contact_forces,
-//              contact_normals}]
+//              contact_normals, and for an MPC run mpc {update_period, time[], compute_ms[],
+//              base_twist[][6] (or null), commanded_twist[] (6 numbers or null each; or null)}}]
 //              from trajectory.json and mpc.json, when present
 
 namespace glissade {
@@ -218,6 +220,27 @@ json pageExecuted(const std::string& file, const json& j, const RobotSize& size,
   json out = pageTrajectory(r, j, size);
   out["name"] = name;
   out["file"] = fs::path(file).filename().string();
+  if (j.contains("mpc")) {
+    // The per-update arrays of glissade mpc; the twists are absent in files of earlier versions.
+    const json& m = j["mpc"];
+    if (!m.is_object()) r.fail("mpc", "the per-update arrays of glissade mpc (an object)");
+    const std::size_t M = out["knots"].get<std::size_t>();
+    json page;
+    page["update_period"] = r.positive(m, "mpc.update_period");
+    page["time"] = r.numbers(m, "mpc.time", {M});
+    page["compute_ms"] = r.numbers(m, "mpc.compute_ms", {M});
+    page["base_twist"] = m.contains("base_twist") ? r.numbers(m, "mpc.base_twist", {M, 6}) : json();
+    page["commanded_twist"] =
+        m.contains("commanded_twist")
+            ? r.array(m, "mpc.commanded_twist", {M},
+                      [](const json& c) {
+                        return c.is_null() || (c.is_array() && c.size() == 6 &&
+                                               std::all_of(c.begin(), c.end(), [](const json& x) { return x.is_number(); }));
+                      },
+                      "of 6 numbers or null")
+            : json();
+    out["mpc"] = std::move(page);
+  }
   return out;
 }
 

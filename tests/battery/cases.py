@@ -1237,6 +1237,11 @@ def report_cases():
         ("robot-joints-other-count", lambda m: m["robot"]["joints"].append("extra"), "robot.joints"),
         ("dt-text", lambda m: m.update(dt="fast"), "dt"),
         ("q-rows-missing", lambda m: m.update(q=[]), "q"),
+        ("per-update-scalar", lambda m: m.update(mpc=5), "mpc"),
+        ("compute-short", lambda m: m["mpc"]["compute_ms"].pop(), "mpc.compute_ms"),
+        ("twist-short", lambda m: m["mpc"]["base_twist"][0].pop(), "mpc.base_twist[0]"),
+        ("command-text", lambda m: m["mpc"]["commanded_twist"].__setitem__(0, "fast"), "mpc.commanded_twist[0]"),
+        ("period-zero", lambda m: m["mpc"].update(update_period=0), "mpc.update_period"),
     ]:
         add("mpc-" + id, {"mpc.json": result_edit("mpc", "mpc.json", change)}, ["mpc.json" + (": " + key if key else "")])
     return c

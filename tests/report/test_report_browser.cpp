@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <set>
 
 #include "report_fixture.hpp"
@@ -143,6 +144,39 @@ TEST_F(ReportPage, TimelineOfAnMpcRunSpansTheWholeRun) {
   ASSERT_EQ(steps.size(), end.at("state").get<std::size_t>() + 1);
   const std::string firstFoot = plan.at("robot").at("contacts")[0].at("name");
   for (std::size_t k = N; k < steps.size(); ++k) EXPECT_EQ(steps[k].at("contacts").at(firstFoot).at("step"), N - 1) << "frame " << k;
+}
+
+// An MPC run's own plots: commanded vs executed base velocity, the contact timeline and the
+// compute time per update, from mpc.json (1.2 s of mpc_walk.yaml: standing until 0.4 s, then
+// walking with the feet lifting).
+TEST_F(ReportPage, MpcRunShowsTheCommandedVelocityTheGaitAndTheComputeTime) {
+  const fs::path dir = dir_ / "mpc_walk";
+  const CommandRun mpc = glissade({"mpc", std::string(GLISSADE_SOURCE_DIR) + "/scenarios/mpc_walk.yaml", "--duration",
+                                   "1.2", "--out", dir.string(), "--no-report", "--quiet"});
+  ASSERT_EQ(mpc.exitCode, 0) << mpc.output;
+  const json executed = readJsonFile(dir / "mpc.json");
+  const int M = executed.at("knots");
+  const json r = measure(dir);
+  ASSERT_TRUE(r.contains("plots")) << r.dump();
+  std::map<std::string, json> plots;
+  for (const json& p : r.at("plots")) plots[p.at("id")] = p;
+  for (const char* id : {"mpc-base-velocity", "mpc-contact-timeline", "mpc-compute"}) {
+    ASSERT_TRUE(plots.count(id)) << id << " missing";
+    EXPECT_GT(plots[id].at("coloured").get<int>(), 40) << id << ": no data drawn on the canvas";
+  }
+  // forward, forward commanded, lateral, lateral commanded, yaw rate, yaw rate commanded: every
+  // update measured, a command in every update (stand, then walk).
+  const json& velocity = plots["mpc-base-velocity"].at("series");
+  ASSERT_EQ(velocity.size(), 6u);
+  for (const json& s : velocity) EXPECT_EQ(s.at("points").get<int>(), M) << s.at("label");
+  // One bar per foot: loaded while standing, gaps once the trot starts.
+  const json& timeline = plots["mpc-contact-timeline"].at("series");
+  ASSERT_EQ(timeline.size(), 4u);
+  for (const json& s : timeline) {
+    EXPECT_GT(s.at("points").get<int>(), M / 3) << s.at("label");
+    EXPECT_LT(s.at("points").get<int>(), M) << s.at("label") << ": never lifted";
+  }
+  EXPECT_EQ(plots["mpc-compute"].at("series")[0].at("points").get<int>(), M);
 }
 
 TEST_F(ReportPage, ShowsSlippingFeetSlippingWhenTheySlip) {

@@ -66,6 +66,10 @@ struct MpcUpdateRecord {
   Matrix3X plannedContactNormals;   ///< 3 x nc: the ground normals of that step
   Vec3 baseForce = Vec3::Zero();    ///< disturbance at t_k [N]
   bool dropped = false;             ///< no update in this slot: the last one's plan was still pending (update: empty)
+  /// The measured base twist in the heading frame at t_k (problem/terms/base_velocity_term.hpp
+  /// headingFrameTwist) and the base-velocity command active then (activeVelocityCommand), if any.
+  Vec6 baseTwist = Vec6::Zero();
+  std::optional<Vec6> command;
   double deviation = 0.0;           ///< |p(t_k) - p0| [m]
 };
 

@@ -22,10 +22,27 @@ BaseVelocityTerm::BaseVelocityTerm(const Model& model, const Vec6& command)
   if (!command_.allFinite()) throw std::invalid_argument("BaseVelocityTerm: the command must be finite");
 }
 
-void BaseVelocityTerm::residual(const StagePoint& p, CostTermData& d) const {
-  const Mat3 H = headingRotation(baseRotation(p.x.head(nq_)));
-  d.r.head<3>() = H * p.x.segment<3>(nq_) - command_.head<3>();
-  d.r.tail<3>() = H * p.x.segment<3>(nq_ + 3) - command_.tail<3>();
+namespace {
+
+// The heading-frame twist of x with nq configuration entries (headingFrameTwist).
+Vec6 twist(int nq, const Eigen::Ref<const Eigen::VectorXd>& x) {
+  const Mat3 H = headingRotation(baseRotation(x.head(nq)));
+  Vec6 out;
+  out << H * x.segment<3>(nq), H * x.segment<3>(nq + 3);
+  return out;
+}
+
+}  // namespace
+
+void BaseVelocityTerm::residual(const StagePoint& p, CostTermData& d) const { d.r = twist(nq_, p.x) - command_; }
+
+Vec6 headingFrameTwist(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& x) { return twist(model.nq(), x); }
+
+std::optional<Vec6> activeVelocityCommand(const CostStack& stack, double t) {
+  for (const CostEntry& e : stack.entries())
+    if (const auto* term = dynamic_cast<const BaseVelocityTerm*>(e.term.get()); term && active(e.windows, t))
+      return term->command();
+  return std::nullopt;
 }
 
 void BaseVelocityTerm::jacobians(const StagePoint& p, CostTermData& d) const {

@@ -141,6 +141,41 @@ function buildControls(root, data, playback, viewer) {
   };
 }
 
+/// An MPC run (mpc.json): commanded vs executed base velocity in the heading frame, the contact
+/// timeline of the executed motion (a bar per contact point while it carries load: the gait that
+/// emerged) and the compute time per update against the period.
+function mpcPlots(plan, run, time) {
+  const m = run.mpc;
+  const contacts = plan.robot.contacts;
+  if (m.base_twist) {
+    const parts = [[0, 'forward', 'm/s'], [1, 'lateral', 'm/s'], [5, 'yaw rate', 'rad/s']];
+    time({
+      id: 'mpc-base-velocity', title: 'MPC: commanded vs executed base velocity (heading frame)', yLabel: 'v [m/s], ω [rad/s]', x: m.time,
+      series: parts.flatMap(([i, label, unit], k) => [
+        { label: `${label} [${unit}]`, color: JOINT_COLORS[k % JOINT_COLORS.length], values: m.base_twist.map((t) => t[i]) },
+        { label: `${label} commanded`, color: JOINT_COLORS[k % JOINT_COLORS.length], dash: [6, 4], width: 1,
+          values: (m.commanded_twist ?? []).map((c) => (c ? c[i] : null)) },
+      ]),
+    });
+  }
+  // Loaded: a normal force of at least 1% of the weight, the threshold of the contact modes.
+  const open = 0.01 * plan.robot.mass * 9.81;
+  time({
+    id: 'mpc-contact-timeline', title: 'MPC: contact timeline (loaded contact points, executed)', yLabel: 'contact point', x: derive.stepTimes(run),
+    series: contacts.map((c, f) => ({
+      label: c.name, color: CONTACT_COLORS[f % CONTACT_COLORS.length], width: 6,
+      values: derive.normalForces(run, f).map((force) => (force >= open ? contacts.length - f : null)),
+    })),
+  });
+  time({
+    id: 'mpc-compute', title: 'MPC: compute time per update', yLabel: 't [ms]', x: m.time,
+    series: [
+      { label: 'compute', color: '#1f77b4', values: m.compute_ms },
+      { label: `period ${format(1e3 * m.update_period)} ms`, color: LIMIT_COLOR, dash: [4, 4], width: 1, reference: true, values: m.time.map(() => 1e3 * m.update_period) },
+    ],
+  });
+}
+
 function buildPlots(root, data, onSeek) {
   const plan = data.plan;
   const contacts = plan.robot.contacts;
@@ -190,6 +225,7 @@ function buildPlots(root, data, onSeek) {
       ],
     });
   }
+  for (const run of data.executed.filter((e) => e.mpc)) mpcPlots(plan, run, time);
   const cop = steps.map((_, n) => derive.centreOfPressure(plan, n));
   plots.push(new PathPlot(root, {
     id: 'com-cop', title: 'COM vs COP, ground projection (Fig. 7)', xLabel: 'x [m]', yLabel: 'y [m]',

@@ -19,7 +19,10 @@
 //    linear: [vx, vy, vz] [m/s] (default 0), angular: [wx, wy, wz] [rad/s] (default 0),
 //    weights: {linear: [3] [s^2/m^2], angular: [3] [s^2/rad^2]} (>= 0; some > 0),
 //    windows: [[t0, t1], ...] [s] (optional)}
+#include <optional>
+
 #include "glissade/problem/cost_registry.hpp"
+#include "glissade/problem/cost_stack.hpp"
 #include "glissade/problem/cost_term.hpp"
 
 namespace glissade {
@@ -42,5 +45,14 @@ class BaseVelocityTerm final : public CostTerm {
 };
 
 CostTermType baseVelocityCostType();
+
+/// [Rh^T R v_B, Rh^T R w_B]: the base twist of state x = (q, v) in the heading frame (forward,
+/// lateral, vertical [m/s]; roll and pitch rates about the heading axes, yaw rate [rad/s]), what
+/// the term compares with its command.
+Vec6 headingFrameTwist(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& x);
+
+/// The command of the first base-velocity entry of `stack` active at absolute time t [s]
+/// (its windows, cost_term.hpp `active`), none when no such entry is active.
+std::optional<Vec6> activeVelocityCommand(const CostStack& stack, double t);
 
 }  // namespace glissade
