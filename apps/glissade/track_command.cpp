@@ -111,8 +111,13 @@ Command addTrack(CLI::App& app) {
   return {sub, [args, rate] {
             const LoadedPlan loaded = readPlanJson(args->plan);
             const Model model = loadRobot(robotFile(*args, loaded));
-            checkPlanFits(model, loaded.plan, args->plan);
             TrackingOptions options;
+            if (args->feedback == "policy") {
+              options.feedback = TrackingFeedback::Policy;
+              if (!args->gains.empty())
+                throw InputError("", "--gains", "no joint gains with --feedback policy (the plan's gains are used)");
+            }
+            checkPlanFits(model, loaded.plan, args->plan, options.feedback);
             options.engine = args->engine == "internal" ? TrackingEngine::Internal : TrackingEngine::Mujoco;
             options.loops = args->loops;
             options.metric = args->metric == "yaw"            ? TaskMetric::Yaw
@@ -132,15 +137,6 @@ Command addTrack(CLI::App& app) {
             if (const std::string problem = simulatedWorkProblem(simulated, trackingControlRate(options, loaded.plan.dt));
                 !problem.empty())
               throw InputError("", options.loops > 1 ? "--loops" : "--rate", problem);
-            if (args->feedback == "policy") {
-              options.feedback = TrackingFeedback::Policy;
-              if (!args->gains.empty())
-                throw InputError("", "--gains", "no joint gains with --feedback policy (the plan's gains are used)");
-              if (loaded.plan.feedback.empty())
-                throw InputError(args->plan, "feedback",
-                                 "the optimizer's feedback gains for --feedback policy (glissade optimize writes "
-                                 "them into plan.json; an executed trajectory has none)");
-            }
             if (!args->gains.empty())
               options.gains = loadTrackingGains(args->gains, model, trackingControlRate(options, loaded.plan.dt));
             TrackingReport report;

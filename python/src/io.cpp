@@ -109,7 +109,7 @@ void bindIo(py::module_& m) {
       .def_property_readonly("us", [](const StandingGuess& g) { return stackRows(g.us); })
       .def_property_readonly("xs", [](const StandingGuess& g) { return stackRows(g.xs); })
       .def_readonly("Ks", &StandingGuess::Ks);
-  m.def("scenario_guess", &scenarioGuess, py::arg("scenario"), "the scenario's initial guess");
+  m.def("scenario_guess", py::overload_cast<const Scenario&>(&scenarioGuess), py::arg("scenario"), "the scenario's initial guess");
   m.def("scenario_problem", &scenarioProblem, py::arg("scenario"), py::keep_alive<0, 1>(),
         "the scenario's StageProblem (keeps the scenario alive)");
 

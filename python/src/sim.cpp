@@ -50,9 +50,7 @@ void bindSim(py::module_& m) {
       .def_readonly("executed", &TrackingReport::executed, "the execution as a Plan");
 
   m.def("track_plan", [](const Model& model, const Plan& plan, const TrackingOptions& options) {
-    checkPlanFits(model, plan, "plan");
-    if (options.feedback == TrackingFeedback::Policy && plan.feedback.empty())
-      throw InputError("plan", "feedback", "the optimizer's feedback gains for TrackingFeedback.POLICY");
+    checkPlanFits(model, plan, "plan", options.feedback);
     const double simulated = plan.dt * plan.knots() * options.loops;
     if (const std::string problem = simulatedWorkProblem(simulated, trackingControlRate(options, plan.dt)); !problem.empty())
       throw InputError("", "options.loops", problem);

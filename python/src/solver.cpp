@@ -2,8 +2,6 @@
 // the per-iteration callback takes it back.
 #include "bindings.hpp"
 
-#include <cmath>
-
 #include "glissade/solver/ilqr.hpp"
 
 namespace glissade::python {
@@ -125,7 +123,6 @@ void bindSolver(py::module_& m) {
         });
       }, py::arg("callback"), "callback(statistics: dict) after every iteration, on the calling thread; None removes it")
       .def("compute_policy", [](IlqrSolver& s, double regularization) {
-        if (!std::isfinite(regularization) || regularization < 0.0) throw py::value_error("regularization: a number >= 0");
         py::gil_scoped_release release;
         return s.computePolicy(regularization);
       }, py::arg("regularization"),

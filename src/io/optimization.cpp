@@ -15,15 +15,17 @@ StageProblem scenarioProblem(const Scenario& scenario) {
   return StageProblem(*scenario.model, scenario.stepper, scenario.costs.running, scenario.costs.terminal, scenario.knots);
 }
 
-StandingGuess scenarioGuess(const Scenario& scenario) {
+StandingGuess scenarioGuess(const Scenario& scenario, const ShootingProblem& problem) {
   StandingGuess guess =
       standingGuess(*scenario.model, scenario.stepper, scenario.x0, scenario.initialGuess, scenario.knots);
   std::vector<Eigen::MatrixXd> Ks;
   if (scenario.initialGuess == InitialGuess::Balance &&
-      regulatorGains(scenarioProblem(scenario), scenario.x0, guess.us.front(), scenario.solver.regularizationMin, Ks))
+      regulatorGains(problem, scenario.x0, guess.us.front(), scenario.solver.regularizationMin, Ks))
     guess.Ks = std::move(Ks);
   return guess;
 }
+
+StandingGuess scenarioGuess(const Scenario& scenario) { return scenarioGuess(scenario, scenarioProblem(scenario)); }
 
 namespace {
 
@@ -97,7 +99,7 @@ OptimizationOutcome optimizeScenario(const Scenario& scenario, const OptimizeOpt
   const StageProblem problem = scenarioProblem(scenario);
   IlqrSolver solver(problem, scenarioSolverOptions(scenario, options));
   if (options.callback) solver.setCallback(options.callback);
-  const StandingGuess guess = scenarioGuess(scenario);
+  const StandingGuess guess = scenarioGuess(scenario, problem);
   const auto start = std::chrono::steady_clock::now();
   OptimizationOutcome out;
   out.status = solver.solve(scenario.x0, WarmStart{guess.us, guess.xs, guess.Ks});

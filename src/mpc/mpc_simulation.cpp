@@ -189,7 +189,7 @@ MpcReport runMpc(const Scenario& scenario, const MpcRunOptions& options) {
   r.knots = scenario.knots;
   r.threads = controller.solver().threads();
   {
-    const StandingGuess guess = scenarioGuess(planning);
+    const StandingGuess guess = scenarioGuess(planning, problem);
     const auto start = std::chrono::steady_clock::now();
     r.initialStatus = controller.initialize(scenario.x0, WarmStart{guess.us, guess.xs, guess.Ks});
     r.initialSolveSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -62,25 +62,25 @@ double feetReach(const Model& model, const Eigen::VectorXd& q) {
   return sum / model.ncontacts();
 }
 
-// The optimizer's policy around `plan` (Plan::feedback) with its reference states moved so that
-// knot 0's base lies at the horizontal position and heading of the configuration `start` (height,
-// tilt, joints and the velocities, which are in the base frame, unchanged).
-FeedbackPolicy anchoredPolicy(const Plan& plan, const Eigen::VectorXd& start) {
-  FeedbackPolicy policy{{}, plan.u, plan.feedback};
+// The reference states of the optimizer's policy around `plan` (Plan::feedback), the plan's states
+// moved so that knot 0's base lies at the horizontal position and heading of the configuration
+// `start` (height, tilt, joints and the velocities, which are in the base frame, unchanged), into
+// xs (N + 1 states).
+void anchorReference(const Plan& plan, const Eigen::VectorXd& start, std::vector<Eigen::VectorXd>& xs) {
   const double turn = heading(start) - heading(plan.q[0]);
   const Mat3 R = yawRotation(turn);
   const Eigen::Quaterniond rotation(Eigen::AngleAxisd(turn, Vec3::UnitZ()));
   Vec3 shift = start.head<3>() - plan.q[0].head<3>();
   shift.z() = 0.0;
+  xs.resize(plan.q.size());
   for (std::size_t n = 0; n < plan.q.size(); ++n) {
-    Eigen::VectorXd x(plan.q[n].size() + plan.v[n].size());
+    Eigen::VectorXd& x = xs[n];
+    x.resize(plan.q[n].size() + plan.v[n].size());
     x << plan.q[n], plan.v[n];
     x.head<3>() = R * (plan.q[n].head<3>() - plan.q[0].head<3>()) + plan.q[0].head<3>() + shift;
     const Eigen::Quaterniond orientation(plan.q[n][6], plan.q[n][3], plan.q[n][4], plan.q[n][5]);
     x.segment<4>(3) = (rotation * orientation).normalized().coeffs();  // x y z w
-    policy.xs.push_back(std::move(x));
   }
-  return policy;
 }
 
 double taskValue(TaskMetric metric, const BaseMotion& m) {
@@ -247,7 +247,7 @@ std::optional<int> controlTicksPerStep(double rate, double dt) {
   return static_cast<int>(rounded);
 }
 
-void checkPlanFits(const Model& model, const Plan& plan, const std::string& file) {
+void checkPlanFits(const Model& model, const Plan& plan, const std::string& file, TrackingFeedback feedback) {
   const std::string robot = " of robot '" + model.name() + "'";
   const auto rows = [&](const std::vector<Eigen::VectorXd>& vectors, const char* key, int size, const char* what) {
     for (std::size_t n = 0; n < vectors.size(); ++n) {
@@ -274,6 +274,10 @@ void checkPlanFits(const Model& model, const Plan& plan, const std::string& file
     if (plan.contactNormals[n].cols() != model.ncontacts() || !plan.contactNormals[n].allFinite())
       throw InputError(file, "contact_normals[" + std::to_string(n) + "]",
                        std::to_string(model.ncontacts()) + " finite 3-vectors (one per contact point" + robot + ")");
+  if (feedback == TrackingFeedback::Policy && plan.feedback.size() != plan.u.size())
+    throw InputError(file, "feedback",
+                     "the optimizer's feedback gains, one per step, for feedback policy (glissade optimize writes them "
+                     "into plan.json; an executed trajectory has none)");
 }
 
 TrackingReport trackPlan(const Model& model, const Plan& plan, const TrackingOptions& options) {
@@ -306,7 +310,9 @@ TrackingReport trackPlan(const Model& model, const Plan& plan, const TrackingOpt
   const PlanReference reference(model, plan);
   const RobotStateManifold manifold(model);
   FeedbackLaw law(manifold);
-  FeedbackPolicy loopPolicy;  // the policy of the current loop (anchored at its start)
+  // The policy of the current loop: the plan's torques and gains, its states anchored at the loop's start.
+  FeedbackPolicy loopPolicy{{}, policy ? plan.u : std::vector<Eigen::VectorXd>{},
+                            policy ? plan.feedback : std::vector<Eigen::MatrixXd>{}};
 
   std::unique_ptr<Plant> plant;
   const Ground& ground = *plan.contact.ground;
@@ -351,7 +357,7 @@ TrackingReport trackPlan(const Model& model, const Plan& plan, const TrackingOpt
   long saturated = 0, total = 0;
   int nextKnot = 0;  // the plan knot the execution has reached
   for (int k = 0; k < K && !r.fell && !r.diverged; ++k) {
-    if (policy) loopPolicy = anchoredPolicy(plan, k == 0 ? plan.q[0] : ex.q.back());
+    if (policy) anchorReference(plan, k == 0 ? plan.q[0] : ex.q.back(), loopPolicy.xs);
     for (int n = 0; n < N && !r.fell && !r.diverged; ++n) {
       appliedSum.setZero();
       commandSum.setZero();

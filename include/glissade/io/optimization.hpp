@@ -58,6 +58,9 @@ StageProblem scenarioProblem(const Scenario& scenario);
 /// regulator at x0 (solver/feedback_policy.hpp regulatorGains: the LQR of the scenario's costs
 /// and dynamics linearized at the standing state) instead of the joint PD, which holds robots the
 /// joint PD cannot (a point-footed biped); where that linearization fails it keeps the joint PD.
+/// `problem` is the scenario's (scenarioProblem, possibly with the MPC's contact options); the
+/// one-argument form builds it.
+StandingGuess scenarioGuess(const Scenario& scenario, const ShootingProblem& problem);
 StandingGuess scenarioGuess(const Scenario& scenario);
 /// The scenario's solver options with the overrides of `options` (maxIterations, threads).
 SolverOptions scenarioSolverOptions(const Scenario& scenario, const OptimizeOptions& options);

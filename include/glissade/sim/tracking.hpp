@@ -85,8 +85,10 @@ std::optional<int> controlTicksPerStep(double rate, double dt);
 double trackingControlRate(const TrackingOptions& options, double dt);
 
 /// Throws InputError naming `file` and the key when `plan` does not belong to `model` (vector
-/// sizes of q, v, u, control, gaps, contact forces) or is not a usable plan (non-finite, non-unit quaternion).
-void checkPlanFits(const Model& model, const Plan& plan, const std::string& file);
+/// sizes of q, v, u, control, gaps, contact forces) or is not a usable plan (non-finite, non-unit
+/// quaternion), or, for `feedback` Policy, has no feedback gains (key "feedback").
+void checkPlanFits(const Model& model, const Plan& plan, const std::string& file,
+                   TrackingFeedback feedback = TrackingFeedback::JointPd);
 
 /// Base motion over a stretch of time, in the frame of its start: the position change rotated by
 /// minus the initial heading (x forward, y left, z up) [m] and the heading change, unwrapped [deg].
