@@ -17,14 +17,22 @@
 // The contact step (stepper/stepper.hpp) expresses every contact in its frame: impulse and
 // velocity rows (t1, t2, n), the normal last. Units: SI.
 //
-// Geometry: what a simulator or viewer needs to rebuild the ground (the MuJoCo plant, the report):
-// a list of primitives. Only planes exist today (a point on the plane and its unit normal).
+// Friction: a ground may set the Coulomb coefficient per region (terrain.hpp's friction patches).
+// query() reports it as `friction`, 0 where the ground sets none; the contact frame then carries
+// the coefficient that applies, mu_i = friction if > 0 else the scenario's mu (contactFrame). It is
+// piecewise constant in the contact position, so it has no derivative in the contact step.
+//
+// Geometry: what a simulator or viewer needs to rebuild the ground (the MuJoCo plant, the report,
+// plan files): a list of primitives, each described below, and the friction patches. A Terrain
+// (terrain.hpp) is built from exactly this description, so geometry() round-trips.
 //
 // Implementations are immutable and shared between threads; query() is called in the hot path:
 // it must not allocate or throw, and must return finite values for finite input.
 #include <array>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "glissade/model/data.hpp"
 #include "glissade/model/model.hpp"
@@ -39,6 +47,7 @@ struct GroundQuery {
   Vec3 normal = Vec3::UnitZ();               ///< unit, world
   Mat3 normalJacobian = Mat3::Zero();        ///< d normal / d centre [1/m]
   bool constantNormal = true;                ///< normalJacobian is zero everywhere near this point
+  double friction = 0.0;                     ///< Coulomb coefficient set by the ground here, 0: none
 };
 
 /// The contact frame of one contact sphere.
@@ -49,6 +58,7 @@ struct ContactFrame {
   /// d rotation / d centre_k for k = x, y, z [1/m]; zero when `constant`.
   std::array<Mat3, 3> rotationDerivative = {Mat3::Zero(), Mat3::Zero(), Mat3::Zero()};
   bool constant = true;                      ///< the frame does not depend on the centre
+  double mu = 0.7;                           ///< Coulomb coefficient of this contact [-], > 0
   Vec3 normal() const { return rotation.col(2); }
 };
 
@@ -57,8 +67,39 @@ struct GroundPlane {
   Vec3 point = Vec3::Zero();                 ///< a point on the plane [m]
   Vec3 normal = Vec3::UnitZ();               ///< unit, out of the ground
 };
+/// A box (a step, a platform, a stair tread): centre [m], half extents along its own axes [m] (> 0),
+/// and its yaw about world z [rad]; its faces are otherwise axis-aligned.
+struct GroundBox {
+  Vec3 centre = Vec3::Zero();
+  Vec3 halfExtents = Vec3::Constant(0.5);
+  double yaw = 0.0;
+};
+/// A heightfield on a regular grid: rows x cols samples (both >= 2) of the surface height z [m],
+/// row-major, row r at y = origin.y + r * sizeY / (rows - 1), column c at
+/// x = origin.x + c * sizeX / (cols - 1); it covers [origin.x, origin.x + sizeX] x
+/// [origin.y, origin.y + sizeY] and the solid below the surface down to z = base [m].
+struct GroundHeightfield {
+  Eigen::Vector2d origin = Eigen::Vector2d::Zero();  ///< [m]
+  double sizeX = 1.0;                                ///< [m], > 0
+  double sizeY = 1.0;                                ///< [m], > 0
+  int rows = 2;
+  int cols = 2;
+  std::vector<double> heights;                       ///< rows * cols [m], finite
+  double base = -1.0;                                ///< bottom of the solid [m], below every height
+};
+/// A rectangle of world (x, y) with its own Coulomb coefficient: a contact whose sphere centre
+/// lies inside it (boundary included) uses mu instead of the scenario's; where patches overlap the
+/// later one applies.
+struct FrictionPatch {
+  Eigen::Vector2d min = Eigen::Vector2d::Zero();     ///< [m]
+  Eigen::Vector2d max = Eigen::Vector2d::Zero();     ///< [m], >= min
+  double mu = 0.7;                                   ///< [-], > 0
+};
 struct GroundGeometry {
   std::vector<GroundPlane> planes;
+  std::vector<GroundBox> boxes;
+  std::vector<GroundHeightfield> heightfields;
+  std::vector<FrictionPatch> patches;
 };
 
 class Ground {
@@ -74,11 +115,13 @@ class Ground {
   virtual GroundGeometry geometry() const = 0;
 };
 
-/// The frame rule above: fills `out` from `query` (no allocation).
-void contactFrame(const GroundQuery& query, ContactFrame& out);
+/// The frame rule above: fills `out` from `query` (no allocation); out.mu = query.friction if it is
+/// > 0, else `mu` (the scenario's coefficient).
+void contactFrame(const GroundQuery& query, double mu, ContactFrame& out);
 
 /// Frames of every contact point of `model` at the sphere centres data.contactPosition
-/// (contactKinematics), into frames[0 .. ncontacts).
-void contactFrames(const Model& model, const Data& data, const Ground& ground, std::vector<ContactFrame>& frames);
+/// (contactKinematics), into frames[0 .. ncontacts), with the scenario's coefficient `mu`.
+void contactFrames(const Model& model, const Data& data, const Ground& ground, double mu,
+                   std::vector<ContactFrame>& frames);
 
 }  // namespace glissade

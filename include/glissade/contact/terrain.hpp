@@ -1,0 +1,78 @@
+#pragma once
+// Terrain: a ground (ground.hpp) made of planes of any normal (slopes), boxes (steps, stairs,
+// platforms) and heightfields, with friction patches on top of the scenario's mu.
+//
+// The solid ground is the union of the primitives. For a contact sphere of radius r centred at p:
+//   gap d(p) = min over primitives of d_k(p) - r, where d_k is the primitive's signed distance
+//   (below), and gradient, normal and normal Jacobian are those of the primitive that attains the
+//   minimum (the first one listed, in the order planes, boxes, heightfields, on a tie). Where two
+//   primitives are equally near (the foot of a step, where the floor meets the riser) the gap is
+//   continuous and its gradient jumps: the derivative there is that of the primitive chosen.
+//
+//   plane through a with unit normal n:  d = n . (p - a);  gradient = normal = n;  N = 0.
+//   box (centre c, half extents h, yaw psi; q = R_z(psi)^T (p - c) in the box frame):
+//     outside, e = q - clamp(q, -h, h) != 0:  d = |e|, normal = R_z(psi) e / |e| (the direction
+//       from the nearest surface point), N = R (I - m m^T) S R^T / |e| with m = e / |e| and S the
+//       diagonal of the coordinates outside their slab (|q_i| > h_i); on a face S has one entry
+//       and N = 0, near an edge or a corner the normal turns around it (N != 0).
+//     inside: d = max_i (|q_i| - h_i) < 0 (the exact signed distance of a box), normal = the
+//       outward face normal of the maximizing axis (ties: x before y before z), N = 0.
+//     The normal is continuous outside the box; on its surface it is the face normal, and at an
+//     edge it jumps between the two faces' normals (documented behaviour at edges: the sphere
+//     centre's nearest point decides, exactly as for any sphere-box distance).
+//   heightfield with surface z = h(x, y) (the interpolant below), s = sqrt(1 + |grad h|^2):
+//     d = (p_z - h(x, y)) / s  (the distance to the surface's tangent plane at (x, y): exact on a
+//       plane, to second order in the curvature otherwise), normal n = (-h_x, -h_y, 1) / s,
+//       gradient = the exact gradient of d (it equals n on the surface), N = d n / d p (from the
+//       Hessian of h). Outside its rectangle a heightfield is not part of the ground (it has no
+//       skirt: combine it with a plane or boxes for what lies around it).
+//     Interpolation: bicubic Catmull-Rom (cubic Hermite with central-difference slopes; one-sided
+//     at the border samples): it passes through every sample, and h and grad h are continuous
+//     everywhere on the rectangle (C1), so the normal is defined everywhere and varies
+//     continuously; the Hessian, and so N, jumps across cell boundaries. Between samples it
+//     differs from the triangulated surface of a simulator's heightfield (MuJoCo's hfield, which
+//     also passes through the samples) by at most heightfieldMismatch(): the linear-interpolation
+//     error bound on a triangle of the grid, (1/2) max|d^2 h / d s^2| l^2 over the cell's largest
+//     Hessian of the interpolant and its diagonal l, taken over every cell.
+//   height(x, y) = the highest surface of any primitive above or at (x, y) (planes included;
+//     a vertical plane has none), -infinity if none: the ground below a point, for fall detection.
+//
+// Friction: query() reports the mu of the last patch containing (p_x, p_y), 0 outside every patch
+// (contactFrame then applies the scenario's mu).
+//
+// A terrain is built from its geometry description and reports it back unchanged (geometry()),
+// which plan files and the MuJoCo plant use to rebuild the same ground. Construction validates it
+// and throws std::invalid_argument naming the primitive and the field (finite numbers, unit-length
+// normals (normalized if within 1e-6), positive half extents and sizes, rows and cols >= 2 with
+// rows * cols finite heights, base below every height, min <= max and mu > 0 for patches, at
+// least one plane, box or heightfield). Immutable and shared; query() does not allocate or throw.
+#include "glissade/contact/ground.hpp"
+
+namespace glissade {
+
+class Terrain final : public Ground {
+ public:
+  explicit Terrain(GroundGeometry geometry);
+
+  std::string type() const override { return "terrain"; }
+  void query(const Vec3& centre, double radius, GroundQuery& out) const override;
+  double height(double x, double y) const override;
+  GroundGeometry geometry() const override { return geometry_; }
+
+ private:
+  GroundGeometry geometry_;
+};
+
+/// Height of heightfield `field`'s interpolant (above) at (x, y) [m], with its gradient and
+/// Hessian; (x, y) is clamped to the rectangle.
+struct HeightfieldSample {
+  double height = 0.0;
+  Eigen::Vector2d gradient = Eigen::Vector2d::Zero();  ///< [-]
+  Eigen::Matrix2d hessian = Eigen::Matrix2d::Zero();   ///< [1/m]
+};
+HeightfieldSample sampleHeightfield(const GroundHeightfield& field, double x, double y);
+
+/// The bound above on |Catmull-Rom surface - triangulated surface| for `field` [m].
+double heightfieldMismatch(const GroundHeightfield& field);
+
+}  // namespace glissade
