@@ -21,6 +21,7 @@ void contactFrame(const GroundQuery& q, ContactFrame& out) {
   out.rotation.col(1) = t2;
   out.rotation.col(2) = n;
   out.constant = q.constantNormal;
+  out.friction = q.friction;
   if (out.constant) {
     for (Mat3& D : out.rotationDerivative) D.setZero();
     return;
@@ -56,6 +57,7 @@ void FlatGround::query(const Vec3& centre, double radius, GroundQuery& out) cons
   out.normal = Vec3::UnitZ();
   out.normalJacobian.setZero();
   out.constantNormal = true;
+  out.friction = 0.0;
 }
 
 GroundGeometry FlatGround::geometry() const { return {{GroundPlane{Vec3(0.0, 0.0, height_), Vec3::UnitZ()}}}; }

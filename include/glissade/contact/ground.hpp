@@ -18,9 +18,9 @@
 // velocity rows (t1, t2, n), the normal last. Units: SI.
 //
 // Friction: a ground may set the Coulomb coefficient per region (terrain.hpp's friction patches).
-// query() reports it as `friction`, 0 where the ground sets none; the contact frame then carries
-// the coefficient that applies, mu_i = friction if > 0 else the scenario's mu (contactFrame). It is
-// piecewise constant in the contact position, so it has no derivative in the contact step.
+// query() reports it as `friction`, 0 where the ground sets none, and the contact frame carries it;
+// the coefficient that applies is frictionCoefficient(frame, scenario mu). It is piecewise
+// constant in the contact position, so it has no derivative in the contact step.
 //
 // Geometry: what a simulator or viewer needs to rebuild the ground (the MuJoCo plant, the report,
 // plan files): a list of primitives, each described below, and the friction patches. A Terrain
@@ -58,7 +58,7 @@ struct ContactFrame {
   /// d rotation / d centre_k for k = x, y, z [1/m]; zero when `constant`.
   std::array<Mat3, 3> rotationDerivative = {Mat3::Zero(), Mat3::Zero(), Mat3::Zero()};
   bool constant = true;                      ///< the frame does not depend on the centre
-  double mu = 0.7;                           ///< Coulomb coefficient of this contact [-], > 0
+  double friction = 0.0;                     ///< the ground's Coulomb coefficient here, 0: none
   Vec3 normal() const { return rotation.col(2); }
 };
 
@@ -115,13 +115,15 @@ class Ground {
   virtual GroundGeometry geometry() const = 0;
 };
 
-/// The frame rule above: fills `out` from `query` (no allocation); out.mu = query.friction if it is
-/// > 0, else `mu` (the scenario's coefficient).
-void contactFrame(const GroundQuery& query, double mu, ContactFrame& out);
+/// The frame rule above: fills `out` from `query` (no allocation).
+void contactFrame(const GroundQuery& query, ContactFrame& out);
 
 /// Frames of every contact point of `model` at the sphere centres data.contactPosition
-/// (contactKinematics), into frames[0 .. ncontacts), with the scenario's coefficient `mu`.
-void contactFrames(const Model& model, const Data& data, const Ground& ground, double mu,
-                   std::vector<ContactFrame>& frames);
+/// (contactKinematics), into frames[0 .. ncontacts).
+void contactFrames(const Model& model, const Data& data, const Ground& ground, std::vector<ContactFrame>& frames);
+
+/// The Coulomb coefficient of a contact with frame `frame`: the ground's where it sets one, else
+/// the scenario's `mu`.
+inline double frictionCoefficient(const ContactFrame& frame, double mu) { return frame.friction > 0.0 ? frame.friction : mu; }
 
 }  // namespace glissade
