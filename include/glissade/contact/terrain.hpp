@@ -32,10 +32,14 @@
 //     continuously; the Hessian, and so N, jumps across cell boundaries. Between samples it
 //     differs from the triangulated surface of a simulator's heightfield (MuJoCo's hfield, which
 //     also passes through the samples) by at most heightfieldMismatch(): the linear-interpolation
-//     error bound on a triangle of the grid, (1/2) max|d^2 h / d s^2| l^2 over the cell's largest
-//     Hessian of the interpolant and its diagonal l, taken over every cell.
+//     error bound on a triangle of the grid, (1/2) M (l / 2)^2 with l the cell diagonal and M the
+//     largest curvature of the interpolant (estimated on a 5 x 5 sampling of every cell with a
+//     25% margin).
 //   height(x, y) = the highest surface of any primitive above or at (x, y) (planes included;
-//     a vertical plane has none), -infinity if none: the ground below a point, for fall detection.
+//     a vertical plane has none): the ground below a point, for fall detection; where there is
+//     none (beside a heightfield alone), the lowest point of the geometry.
+//   Where no primitive applies at all (a heightfield alone, the sphere beside its rectangle) the
+//   gap is kNoGroundGap with the vertical normal: the contact is far in the air.
 //
 // Friction: query() reports the mu of the last patch containing (p_x, p_y), 0 outside every patch
 // (contactFrame then applies the scenario's mu).
@@ -50,6 +54,9 @@
 
 namespace glissade {
 
+/// The gap reported where no primitive applies [m].
+inline constexpr double kNoGroundGap = 1e3;
+
 class Terrain final : public Ground {
  public:
   explicit Terrain(GroundGeometry geometry);
@@ -61,6 +68,7 @@ class Terrain final : public Ground {
 
  private:
   GroundGeometry geometry_;
+  double lowest_;  ///< the lowest point of the geometry [m] (height() where nothing is below)
 };
 
 /// Height of heightfield `field`'s interpolant (above) at (x, y) [m], with its gradient and
