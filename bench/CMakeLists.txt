@@ -6,6 +6,7 @@ set(GLISSADE_BENCH_SOURCES
   dynamics_bench.cpp
   solver_bench.cpp
   stepper_bench.cpp
+  terrain_bench.cpp
 )
 add_executable(glissade_bench ${GLISSADE_BENCH_SOURCES})
 target_link_libraries(glissade_bench PRIVATE glissade benchmark::benchmark mujoco::mujoco)

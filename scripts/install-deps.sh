@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev   # the core component
+  libpng-dev                                          # its heightfield images
   libmujoco-dev libqhull-dev                          # the mujoco component
   libcli11-dev                                        # the glissade command
   libgtest-dev libgmock-dev libbenchmark-dev          # tests and benchmarks

@@ -3,5 +3,5 @@
 add_library(glissade_io_base STATIC yaml_reader.cpp json_reader.cpp atomic_file.cpp result_files.cpp)
 target_link_libraries(glissade_io_base PUBLIC glissade_headers yaml-cpp nlohmann_json::nlohmann_json)
 
-add_library(glissade_io STATIC optimization.cpp plan_io.cpp scenario.cpp sweep.cpp)
-target_link_libraries(glissade_io PUBLIC glissade_io_base glissade_problem glissade_solver glissade_model PRIVATE nlohmann_json::nlohmann_json)
+add_library(glissade_io STATIC optimization.cpp plan_io.cpp scenario.cpp sweep.cpp terrain_reader.cpp)
+target_link_libraries(glissade_io PUBLIC glissade_io_base glissade_problem glissade_solver glissade_model PRIVATE nlohmann_json::nlohmann_json PNG::PNG)

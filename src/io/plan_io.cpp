@@ -8,10 +8,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "glissade/contact/terrain.hpp"
 #include "glissade/dynamics/kinematics.hpp"
 #include "glissade/io/input_error.hpp"
 #include "glissade/io/json_reader.hpp"
 #include "glissade/io/scenario.hpp"
+#include "glissade/io/terrain_reader.hpp"
 #include "glissade/io/yaml_reader.hpp"
 #include "glissade/model/data.hpp"
 
@@ -25,6 +27,42 @@ json vec(const Eigen::VectorXd& v) { return json(std::vector<double>(v.data(), v
 json columns(const Matrix3X& m) {
   json out = json::array();
   for (int i = 0; i < m.cols(); ++i) out.push_back({m(0, i), m(1, i), m(2, i)});
+  return out;
+}
+
+json triple(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+json pair(const Eigen::Vector2d& v) { return {v.x(), v.y()}; }
+
+// The ground as plan files record it: its type and geometry (contact/ground.hpp); the lists
+// other than planes only when not empty (a flat ground's record is unchanged).
+json groundJson(const Ground& ground) {
+  const GroundGeometry g = ground.geometry();
+  json out = {{"type", ground.type()}};
+  json planes = json::array();
+  for (const GroundPlane& p : g.planes) planes.push_back({{"point", triple(p.point)}, {"normal", triple(p.normal)}});
+  out["planes"] = planes;
+  if (!g.boxes.empty()) {
+    json boxes = json::array();
+    for (const GroundBox& b : g.boxes)
+      boxes.push_back({{"centre", triple(b.centre)}, {"half_extents", triple(b.halfExtents)}, {"yaw", b.yaw}});
+    out["boxes"] = boxes;
+  }
+  if (!g.heightfields.empty()) {
+    json fields = json::array();
+    for (const GroundHeightfield& f : g.heightfields)
+      fields.push_back({{"origin", pair(f.origin)},
+                        {"size", {f.sizeX, f.sizeY}},
+                        {"rows", f.rows},
+                        {"cols", f.cols},
+                        {"heights", f.heights},
+                        {"base", f.base}});
+    out["heightfields"] = fields;
+  }
+  if (!g.patches.empty()) {
+    json patches = json::array();
+    for (const FrictionPatch& p : g.patches) patches.push_back({{"min", pair(p.min)}, {"max", pair(p.max)}, {"mu", p.mu}});
+    out["patches"] = patches;
+  }
   return out;
 }
 
@@ -57,10 +95,7 @@ std::string planToJson(const Model& model, const Plan& plan, const PlanInfo& inf
                         {"c3", c.c3},
                         {"drift_compensation", c.driftCompensation},
                         {"friction", toString(c.friction)}};
-  json planes = json::array();
-  for (const GroundPlane& p : c.ground->geometry().planes)
-    planes.push_back({{"point", {p.point.x(), p.point.y(), p.point.z()}}, {"normal", {p.normal.x(), p.normal.y(), p.normal.z()}}});
-  j["ground"] = {{"type", c.ground->type()}, {"planes", planes}};
+  j["ground"] = groundJson(*c.ground);
   j["knots"] = N;
   json time = json::array(), q = json::array(), v = json::array(), bodyPos = json::array(), contactPos = json::array(),
        comPos = json::array();
@@ -225,16 +260,76 @@ std::shared_ptr<const Ground> groundOf(const PlanReader& r, const json& height, 
   return std::make_shared<const FlatGround>(r.number(height, key));
 }
 
-// The ground of a plan from its type and geometry (the types this version can rebuild).
+// The ground of a plan from its type and geometry (the types this version can rebuild: flat, terrain).
 std::shared_ptr<const Ground> groundFromJson(const PlanReader& r, const json& j) {
   const json& g = r.member(j, "ground", "ground", "the ground {type, planes}");
   const std::string type = r.string(g, "ground.type", "type");
-  if (type != "flat") r.fail("ground.type", "a ground this version can rebuild: flat (got '" + type + "')");
-  const json& planes = r.member(g, "ground.planes", "planes", "one plane for flat ground");
-  if (!planes.is_array() || planes.size() != 1) r.fail("ground.planes", "one plane for flat ground");
-  const json& point = r.member(planes[0], "ground.planes[0].point", "point", "a point [x, y, z]");
-  if (!point.is_array() || point.size() != 3) r.fail("ground.planes[0].point", "a point [x, y, z]");
-  return groundOf(r, point[2], "ground.planes[0].point[2]");
+  if (type != "flat" && type != "terrain")
+    r.fail("ground.type", "a ground this version can rebuild: flat or terrain (got '" + type + "')");
+  const json& planes = r.member(g, "ground.planes", "planes", "an array of planes");
+  if (type == "flat") {
+    if (!planes.is_array() || planes.size() != 1) r.fail("ground.planes", "one plane for flat ground");
+    const json& point = r.member(planes[0], "ground.planes[0].point", "point", "a point [x, y, z]");
+    if (!point.is_array() || point.size() != 3) r.fail("ground.planes[0].point", "a point [x, y, z]");
+    return groundOf(r, point[2], "ground.planes[0].point[2]");
+  }
+  auto list = [&](const char* name) -> const json& {
+    static const json none = json::array();
+    if (!g.contains(name)) return none;
+    const json& a = g.at(name);
+    if (!a.is_array()) r.fail(std::string("ground.") + name, "an array");
+    return a;
+  };
+  auto vector = [&](const json& object, const std::string& key, const char* name, long n) {
+    return r.numbers(r.member(object, key, name, "an array of " + std::to_string(n) + " numbers"), key, n, name);
+  };
+  GroundGeometry geometry;
+  if (!planes.is_array()) r.fail("ground.planes", "an array of planes");
+  for (std::size_t i = 0; i < planes.size(); ++i) {
+    const std::string k = indexKey("ground.planes", i);
+    geometry.planes.push_back({vector(planes[i], k + ".point", "point", 3), vector(planes[i], k + ".normal", "normal", 3)});
+  }
+  const json& boxes = list("boxes");
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    const std::string k = indexKey("ground.boxes", i);
+    geometry.boxes.push_back({vector(boxes[i], k + ".centre", "centre", 3), vector(boxes[i], k + ".half_extents", "half_extents", 3),
+                              r.number(r.member(boxes[i], k + ".yaw", "yaw", "a number"), k + ".yaw")});
+  }
+  const json& fields = list("heightfields");
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    const std::string k = indexKey("ground.heightfields", i);
+    const json& f = fields[i];
+    GroundHeightfield field;
+    field.origin = vector(f, k + ".origin", "origin", 2);
+    const Eigen::VectorXd size = vector(f, k + ".size", "size", 2);
+    field.sizeX = size[0];
+    field.sizeY = size[1];
+    auto count = [&](const char* name) {
+      const json& v = r.member(f, k + "." + name, name, "an integer >= 2");
+      if (!v.is_number_integer() || v.get<long long>() < 2 || v.get<long long>() > kMaxHeightfieldSamples)
+        r.fail(k + "." + name, "an integer in [2, " + std::to_string(kMaxHeightfieldSamples) + "]");
+      return static_cast<int>(v.get<long long>());
+    };
+    field.rows = count("rows");
+    field.cols = count("cols");
+    if (static_cast<long long>(field.rows) * field.cols > kMaxHeightfieldSamples)
+      r.fail(k, "at most " + std::to_string(kMaxHeightfieldSamples) + " samples");
+    const Eigen::VectorXd heights = vector(f, k + ".heights", "heights", static_cast<long>(field.rows) * field.cols);
+    field.heights.assign(heights.data(), heights.data() + heights.size());
+    field.base = r.number(r.member(f, k + ".base", "base", "a number"), k + ".base");
+    geometry.heightfields.push_back(std::move(field));
+  }
+  const json& patches = list("patches");
+  for (std::size_t i = 0; i < patches.size(); ++i) {
+    const std::string k = indexKey("ground.patches", i);
+    geometry.patches.push_back({vector(patches[i], k + ".min", "min", 2), vector(patches[i], k + ".max", "max", 2),
+                                r.inRange(patches[i], k + ".mu", "mu", 1e-3, 10.0)});
+  }
+  try {
+    return std::make_shared<const Terrain>(std::move(geometry));
+  } catch (const std::invalid_argument& e) {
+    r.fail("ground", std::string("a valid terrain (") + e.what() + ")");
+  }
 }
 
 }  // namespace

@@ -6,6 +6,8 @@
 #include <numbers>
 #include <optional>
 
+#include "glissade/contact/terrain.hpp"
+#include "glissade/io/terrain_reader.hpp"
 #include "glissade/io/yaml_reader.hpp"
 #include "glissade/model/robot_loader.hpp"
 #include "glissade/model/state.hpp"
@@ -23,7 +25,7 @@ class ScenarioParser {
 
   Scenario parse() {
     y_.checkKeys(root_, "", {"name", "robot", "horizon", "dt", "mu", "contact", "input_saturation", "initial_state",
-                             "initial_guess", "length_unit", "costs", "solver", "mpc"});
+                             "initial_guess", "length_unit", "costs", "solver", "mpc", "terrain"});
     Scenario s;
     s.file = y_.file();
     s.name = root_["name"] ? y_.name(root_["name"], "name") : fs::path(y_.file()).stem().string();
@@ -46,6 +48,12 @@ class ScenarioParser {
     s.knots = static_cast<int>(steps);
     s.stepper.contact.mu = root_["mu"] ? y_.inRange(root_["mu"], "mu", 1e-3, 10.0) : 0.7;
     if (root_["contact"]) parseContact(root_["contact"], s.stepper.contact);
+    if (root_["terrain"]) {
+      if (root_["contact"] && root_["contact"]["ground_height"])
+        y_.fail("terrain", "either terrain or contact.ground_height, not both");
+      const TerrainContext context{y_, fs::path(y_.file()).parent_path().string(), size_, kMaxDistanceInRobotSizes * size_};
+      s.stepper.contact.ground = std::make_shared<const Terrain>(parseTerrain(context, root_["terrain"], "terrain"));
+    }
     if (root_["input_saturation"]) s.stepper.saturateInputs = y_.boolean(root_["input_saturation"], "input_saturation");
 
     s.x0 = initialState(root_["initial_state"]);
@@ -152,14 +160,16 @@ class ScenarioParser {
     x.head(nq) = model_->qNominal();
     if (!n) return x;
     const std::string key = "initial_state";
-    y_.checkKeys(n, key, {"base_position", "base_yaw", "joints", "base_linear_velocity", "base_angular_velocity",
-                          "joint_velocities"});
+    y_.checkKeys(n, key, {"base_position", "base_yaw", "base_pitch", "joints", "base_linear_velocity",
+                          "base_angular_velocity", "joint_velocities"});
     if (n["base_position"])
       x.head<3>() = bounded(n["base_position"], joinKey(key, "base_position"), kMaxDistanceInRobotSizes * size_,
                             "m from the origin" + sizes(kMaxDistanceInRobotSizes));
-    if (n["base_yaw"]) {
-      const std::string k = joinKey(key, "base_yaw");
-      const Eigen::Quaterniond q = yawRotation(y_.inRange(n["base_yaw"], k, -kMaxYawDegrees, kMaxYawDegrees)) *
+    if (n["base_yaw"] || n["base_pitch"]) {  // q = R_z(yaw) R_y(pitch) q_nominal
+      const double yaw = n["base_yaw"] ? y_.inRange(n["base_yaw"], joinKey(key, "base_yaw"), -kMaxYawDegrees, kMaxYawDegrees) : 0.0;
+      const double pitch = n["base_pitch"] ? y_.inRange(n["base_pitch"], joinKey(key, "base_pitch"), -90.0, 90.0) : 0.0;
+      const Eigen::Quaterniond q = yawRotation(yaw) *
+                                   Eigen::Quaterniond(Eigen::AngleAxisd(pitch * std::numbers::pi / 180.0, Vec3::UnitY())) *
                                    Eigen::Quaterniond(x[6], x[3], x[4], x[5]);
       x.segment<4>(3) << q.x(), q.y(), q.z(), q.w();
     }

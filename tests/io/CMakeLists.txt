@@ -14,3 +14,4 @@ glissade_add_test(NAME test_scenario_limits SOURCES test_scenario_limits.cpp LIB
 glissade_add_test(NAME test_plan_reader SOURCES test_plan_reader.cpp LIBS glissade_io nlohmann_json::nlohmann_json)
 glissade_add_test(NAME test_atomic_file SOURCES test_atomic_file.cpp LIBS glissade_io_base)
 glissade_add_test(NAME test_balance_guess SOURCES test_balance_guess.cpp LIBS glissade_io)
+glissade_add_test(NAME test_terrain_reader SOURCES test_terrain_reader.cpp LIBS glissade_io PNG::PNG)

@@ -7,3 +7,5 @@ glissade_add_test(NAME test_step_derivatives SOURCES test_step_derivatives.cpp
   LIBS glissade_problem glissade_stepper_fixture)
 glissade_add_test(NAME test_physics SOURCES test_physics.cpp
   LIBS glissade_stepper glissade_stepper_fixture LABELS acceptance)
+glissade_add_test(NAME test_terrain_physics SOURCES test_terrain_physics.cpp
+  LIBS glissade_stepper glissade_stepper_fixture LABELS acceptance)

@@ -10,12 +10,15 @@
 //   contact:                             # optional: eq. (2) coefficients and drift compensation
 //     {c1: 8, c2: 20, c3: 10, drift_compensation: true,
 //      ground_height: 0.0,               # the flat ground z = h (contact/flat_ground.hpp) [m]
+//                                        # (default 0; or a terrain, below)
 //      friction: relaxed,                # relaxed (the paper's convex problem (1), default) or
 //                                        # coulomb (exact Coulomb friction, contact/cone_qp.hpp)
 //      solver: {tolerance: 1e-11, max_iterations: 50}}
 //   input_saturation: true               # eq. (7), default true
 //   initial_state:                       # optional; default: the robot's nominal pose at rest
 //     {base_position: [x, y, z], base_yaw: deg, joints: {name: rad},          # joints within their limits
+//      base_pitch: deg (in [-90, 90], about world y before the yaw: the base orientation is
+//        R_z(yaw) R_y(pitch) R_nominal; a negative pitch raises the nose, e.g. on a slope),
 //      base_linear_velocity: [3] (base frame), base_angular_velocity: [3], joint_velocities: {name: rad/s}}
 //     (the limits on these values, and on the contact coefficients, are below: kMaxDistanceInRobotSizes ...)
 //   initial_guess: gravity_compensation  # or zero (paper III-A), or balance (io/optimization.hpp)
@@ -60,6 +63,9 @@
 //     duration: 5.0                      # [s] > 0 simulated, <= 3600 s and <= 1e7 ticks at plant_rate
 //     disturbances:                      # external forces on the base (world frame, at the base
 //       - {force: [0, 80, 0], start: 1.0, duration: 1.0}   # body's COM): [N], [s] >= 0, [s] > 0
+//   terrain:                             # optional: slopes, boxes, heightfields and friction
+//     {planes, boxes, heightfields, patches}   # patches (io/terrain_reader.hpp, contact/terrain.hpp)
+//                                        # instead of the flat ground
 //
 //   WEIGHTS (each optional, default 0): base_position [3], base_orientation [3] (roll, pitch,
 //   yaw components of the log error), base_linear_velocity [3], base_angular_velocity [3],
