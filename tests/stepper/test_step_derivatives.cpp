@@ -12,6 +12,8 @@
 #include "allocation_counter.hpp"
 #include "dome_ground.hpp"
 #include "glissade/contact/flat_ground.hpp"
+#include "glissade/contact/terrain.hpp"
+#include "glissade/dynamics/kinematics.hpp"
 #include "glissade/numerics/finite_differences.hpp"
 #include "glissade/problem/initial_guess.hpp"
 #include "glissade/stepper/stepper.hpp"
@@ -293,6 +295,110 @@ TEST(StepDerivatives, QuadrupedOnACurvedGroundInEveryRegime) {
   testing::AllocationCounter counter;
   stepper.stepDerivatives(data, sliding.x, sliding.u, xNext, A, B);
   EXPECT_EQ(counter.count(), 0u);
+}
+
+// Terrain (contact/terrain.hpp): the quadruped on a 15 degree slope (a tilted constant frame), on a
+// heightfield of smooth bumps (the frame turns with the feet across Catmull-Rom cells), and with
+// every foot on the rounded top edge of a box (the normal turns around the edge), each in every
+// regime. `pressed`: the base lowered or raised along z until the deepest foot is kPressed deep.
+double lowestGap(const Model& model, const Eigen::VectorXd& q, const Ground& ground) {
+  Data data = model.createData();
+  forwardKinematics(model, data, q);
+  contactKinematics(model, data);
+  std::vector<ContactFrame> frames(model.ncontacts());
+  contactFrames(model, data, ground, frames);
+  double lowest = 1e9;
+  for (const ContactFrame& f : frames) lowest = std::min(lowest, f.gap);
+  return lowest;
+}
+
+Eigen::VectorXd pressedOnto(const Model& model, Eigen::VectorXd x, const Ground& ground) {
+  double lo = -0.5, hi = 0.5;  // base height offsets [m] with the deepest gap below / above kPressed
+  const Eigen::VectorXd start = x;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    x[2] = start[2] + mid;
+    (lowestGap(model, x.head(model.nq()), ground) < kPressed ? lo : hi) = mid;
+  }
+  x[2] = start[2] + 0.5 * (lo + hi);
+  return x;
+}
+
+std::vector<RegimeCase> terrainCases(const Model& model, const Ground& ground, const std::string& where,
+                                     const Eigen::VectorXd& standing, int slideAxis) {
+  using R = ContactRegime;
+  const int nq = model.nq();
+  const Eigen::VectorXd none = Eigen::VectorXd::Zero(model.nu());
+  const Eigen::VectorXd pressed = pressedOnto(model, standing, ground);
+  RegimeCase air{"anymal above " + where, "anymal", pressed, none, {R::Separated, R::Separated, R::Separated, R::Separated}, true};
+  air.x[2] += 0.2;
+  air.x[nq + 2] = 1.0;
+  RegimeCase stick{"anymal sticking on " + where, "anymal", pressed, joints(model, 5.0, 0.0), {R::Stick, R::Stick, R::Stick, R::Stick}};
+  RegimeCase slide{"anymal sliding on " + where, "anymal", pressed, none, {R::Slide, R::Slide, R::Slide, R::Slide}};
+  slide.x[nq + slideAxis] = 2.0;  // base frame, along the ground
+  return {air, stick, slide};
+}
+
+TEST(StepDerivatives, QuadrupedOnTerrainInEveryRegime) {
+  const Model model = testing::shippedRobot("anymal");
+  const Eigen::VectorXd standing = testing::standingState(model, 0.0);
+  struct TerrainCase {
+    std::string name;
+    GroundGeometry geometry;
+    Eigen::VectorXd standing;
+    bool constantFrames;
+    int slideAxis;  // base velocity component of the sliding case: 0 along x, 1 along y
+  };
+  std::vector<TerrainCase> grounds;
+  {  // a 15 degree slope rising along x, the robot pitched with it about the origin
+    const double theta = 15.0 * M_PI / 180.0;
+    GroundGeometry g;
+    g.planes.push_back({Vec3::Zero(), Vec3(-std::sin(theta), 0.0, std::cos(theta))});
+    Eigen::VectorXd x = standing;
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(-theta, Vec3::UnitY()).toRotationMatrix();
+    x.head<3>() = R * x.head<3>();
+    const Eigen::Quaterniond q(R);
+    x.segment<4>(3) << q.x(), q.y(), q.z(), q.w();
+    grounds.push_back({"a slope", g, x, true, 1});
+  }
+  {  // bumps h = 2 cm cos(4 x) cos(5 y), even in x and y: every foot at the same height
+    GroundHeightfield f;
+    f.origin << -1.0, -1.0;
+    f.sizeX = f.sizeY = 2.0;
+    f.rows = f.cols = 41;
+    for (int r = 0; r < f.rows; ++r)
+      for (int c = 0; c < f.cols; ++c) f.heights.push_back(0.02 * std::cos(4.0 * (-1.0 + 0.05 * c)) * std::cos(5.0 * (-1.0 + 0.05 * r)));
+    f.base = -0.5;
+    GroundGeometry g;
+    g.heightfields.push_back(f);
+    grounds.push_back({"a heightfield", g, standing, false, 1});
+  }
+  {  // two boxes whose long top edges run 5 mm outside the feet: every foot rests on an edge
+    Data data = model.createData();
+    forwardKinematics(model, data, standing.head(model.nq()));
+    contactKinematics(model, data);
+    const double y = data.contactPosition.row(1).cwiseAbs().minCoeff() + 0.005;
+    GroundGeometry g;
+    g.boxes.push_back({Vec3(0.0, y + 0.5, -0.5), Vec3(1.0, 0.5, 0.5), 0.0});
+    g.boxes.push_back({Vec3(0.0, -y - 0.5, -0.5), Vec3(1.0, 0.5, 0.5), 0.0});
+    grounds.push_back({"box edges", g, standing, false, 0});  // sliding along the edges
+  }
+  for (const TerrainCase& gr : grounds) {
+    const auto terrain = std::make_shared<const Terrain>(gr.geometry);
+    const std::vector<RegimeCase> cases = terrainCases(model, *terrain, gr.name, gr.standing, gr.slideAxis);
+    // The frames are as intended: constant on the slope, turning with the feet on bumps and edges.
+    Data data = model.createData();
+    forwardKinematics(model, data, cases[1].x.head(model.nq()));
+    contactKinematics(model, data);
+    std::vector<ContactFrame> frames(model.ncontacts());
+    contactFrames(model, data, *terrain, frames);
+    for (const ContactFrame& f : frames) {
+      EXPECT_EQ(f.constant, gr.constantFrames) << gr.name;
+      EXPECT_GT(1.0 - f.normal().z(), 1e-4) << gr.name << ": the normal is not tilted";
+    }
+    for (const FrictionModel friction : {FrictionModel::Relaxed, FrictionModel::Coulomb})
+      for (const RegimeCase& c : cases) checkDerivatives(model, c, friction, terrain);
+  }
 }
 
 // Contact points on any link: the quadruped with spheres on its shanks, eight contacts in the
