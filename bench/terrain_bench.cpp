@@ -1,6 +1,6 @@
 // Time per ground query of one contact sphere (contact/terrain.hpp): gap, normal and normal
-// Jacobian, then the contact frame and its derivatives (contactFrame), which is what the contact
-// step does per contact and step. Inputs (points near the surface) are generated before timing and
+// Jacobian (argument 0), and with the contact frame and its derivatives (contactFrame) after it
+// (argument 1), which is what the contact step does per contact and step. Inputs (points near the surface) are generated before timing and
 // cycled through; "heightfield": 128 x 128 samples of ±4 cm bumps over 4 m x 4 m; "stairs": a
 // floor and three treads; "flat": the flat ground, for reference.
 #include <cmath>
@@ -29,6 +29,7 @@ glissade::GroundHeightfield bumps() {
 }
 
 void query(benchmark::State& state, const glissade::Ground& ground) {
+  const bool withFrame = state.range(0) == 1;
   constexpr int kPoints = 256;
   std::mt19937 rng(9);
   std::uniform_real_distribution<double> xy(-1.9, 1.9), z(-0.03, 0.08);
@@ -43,7 +44,8 @@ void query(benchmark::State& state, const glissade::Ground& ground) {
   long n = 0;
   for (auto _ : state) {
     ground.query(points[n++ % kPoints], 0.02, q);
-    glissade::contactFrame(q, frame);
+    if (withFrame) glissade::contactFrame(q, frame);
+    benchmark::DoNotOptimize(q);
     benchmark::DoNotOptimize(frame);
   }
   state.SetItemsProcessed(n);
@@ -54,7 +56,7 @@ void BM_GroundQueryHeightfield(benchmark::State& state) {
   g.heightfields.push_back(bumps());
   query(state, glissade::Terrain(g));
 }
-BENCHMARK(BM_GroundQueryHeightfield);
+BENCHMARK(BM_GroundQueryHeightfield)->Arg(0)->Arg(1);
 
 void BM_GroundQueryStairs(benchmark::State& state) {
   glissade::GroundGeometry g;
@@ -62,9 +64,9 @@ void BM_GroundQueryStairs(benchmark::State& state) {
   for (int k = 0; k < 3; ++k) g.boxes.push_back({Vec3(0.2 + 0.25 * k + 1.0, 0.0, 0.05 * (k + 1)), Vec3(1.0, 2.0, 0.05 * (k + 1)), 0.0});
   query(state, glissade::Terrain(g));
 }
-BENCHMARK(BM_GroundQueryStairs);
+BENCHMARK(BM_GroundQueryStairs)->Arg(0)->Arg(1);
 
 void BM_GroundQueryFlat(benchmark::State& state) { query(state, glissade::FlatGround(0.0)); }
-BENCHMARK(BM_GroundQueryFlat);
+BENCHMARK(BM_GroundQueryFlat)->Arg(0)->Arg(1);
 
 }  // namespace

@@ -62,8 +62,7 @@ Mat3 yawRotation(double yaw) {
 }
 
 // Signed distance from p to a box, with gradient (= normal) and normal Jacobian (terrain.hpp).
-void boxDistance(const GroundBox& box, const Vec3& p, GroundQuery& out, double& distance) {
-  const Mat3 R = yawRotation(box.yaw);
+void boxDistance(const GroundBox& box, const Mat3& R, const Vec3& p, GroundQuery& out, double& distance) {
   const Vec3 q = R.transpose() * (p - box.centre);
   const Vec3& h = box.halfExtents;
   const Vec3 e = q - q.cwiseMax(-h).cwiseMin(h);
@@ -109,20 +108,6 @@ CubicWeights catmullRom(double t) {
           {2.0 - 3.0 * t, -5.0 + 9.0 * t, 4.0 - 9.0 * t, -1.0 + 3.0 * t}};
 }
 
-// The sample (row r, column c) of `f`, extended past the border by linear extrapolation (so the
-// border slope is the one-sided difference).
-double extendedSample(const GroundHeightfield& f, int r, int c) {
-  auto at = [&](int rr, int cc) { return f.heights[static_cast<std::size_t>(rr) * f.cols + cc]; };
-  auto column = [&](int rr) {
-    if (c < 0) return 2.0 * at(rr, 0) - at(rr, 1);
-    if (c >= f.cols) return 2.0 * at(rr, f.cols - 1) - at(rr, f.cols - 2);
-    return at(rr, c);
-  };
-  if (r < 0) return 2.0 * column(0) - column(1);
-  if (r >= f.rows) return 2.0 * column(f.rows - 1) - column(f.rows - 2);
-  return column(r);
-}
-
 // Cell index and parameter of coordinate u (in samples) on an axis of n samples.
 void cell(double u, int n, int& index, double& t) {
   u = std::clamp(u, 0.0, static_cast<double>(n - 1));
@@ -134,9 +119,40 @@ bool insideRectangle(const GroundHeightfield& f, double x, double y) {
   return x >= f.origin.x() && x <= f.origin.x() + f.sizeX && y >= f.origin.y() && y <= f.origin.y() + f.sizeY;
 }
 
+HeightfieldSample sample(const detail::PaddedHeightfield& g, double x, double y) {
+  const GroundHeightfield& f = *g.field;
+  int c, r;
+  double t, s;
+  cell((x - f.origin.x()) * g.invDx, f.cols, c, t);
+  cell((y - f.origin.y()) * g.invDy, f.rows, r, s);
+  const CubicWeights wx = catmullRom(t), wy = catmullRom(s);
+  double z = 0.0, zx = 0.0, zy = 0.0, zxx = 0.0, zxy = 0.0, zyy = 0.0;
+  const double* row = g.z.data() + static_cast<std::size_t>(r) * g.stride + c;  // padded (r - 1, c - 1)
+  for (int b = 0; b < 4; ++b, row += g.stride) {
+    double along = 0.0, alongD = 0.0, alongDD = 0.0;  // along x, at row r - 1 + b
+    for (int a = 0; a < 4; ++a) {
+      along += wx.w[a] * row[a];
+      alongD += wx.d[a] * row[a];
+      alongDD += wx.dd[a] * row[a];
+    }
+    z += wy.w[b] * along;
+    zx += wy.w[b] * alongD;
+    zxx += wy.w[b] * alongDD;
+    zy += wy.d[b] * along;
+    zxy += wy.d[b] * alongD;
+    zyy += wy.dd[b] * along;
+  }
+  HeightfieldSample out;
+  out.height = z;
+  out.gradient << zx * g.invDx, zy * g.invDy;
+  const double cross = zxy * g.invDx * g.invDy;
+  out.hessian << zxx * g.invDx * g.invDx, cross, cross, zyy * g.invDy * g.invDy;
+  return out;
+}
+
 // Distance to a heightfield's surface (terrain.hpp) at p inside its rectangle.
-void heightfieldDistance(const GroundHeightfield& field, const Vec3& p, GroundQuery& out, double& distance) {
-  const HeightfieldSample h = sampleHeightfield(field, p.x(), p.y());
+void heightfieldDistance(const detail::PaddedHeightfield& field, const Vec3& p, GroundQuery& out, double& distance) {
+  const HeightfieldSample h = sample(field, p.x(), p.y());
   const Eigen::Vector2d& g = h.gradient;
   const double s = std::sqrt(1.0 + g.squaredNorm()), inv = 1.0 / s, inv3 = inv * inv * inv;
   const double rise = p.z() - h.height;
@@ -160,6 +176,28 @@ bool planeHeight(const GroundPlane& p, double x, double y, double& z) {
 
 }  // namespace
 
+detail::PaddedHeightfield::PaddedHeightfield(const GroundHeightfield& f)
+    : field(&f),
+      stride(f.cols + 2),
+      z(static_cast<std::size_t>(f.rows + 2) * (f.cols + 2)),
+      dx(f.sizeX / (f.cols - 1)),
+      dy(f.sizeY / (f.rows - 1)),
+      invDx(1.0 / dx),
+      invDy(1.0 / dy) {
+  auto at = [&](int r, int c) { return f.heights[static_cast<std::size_t>(r) * f.cols + c]; };
+  // Along each row first (columns -1 and cols), then whole padded rows -1 and rows.
+  for (int r = 0; r < f.rows; ++r) {
+    double* row = z.data() + static_cast<std::size_t>(r + 1) * stride;
+    for (int c = 0; c < f.cols; ++c) row[c + 1] = at(r, c);
+    row[0] = 2.0 * at(r, 0) - at(r, 1);
+    row[f.cols + 1] = 2.0 * at(r, f.cols - 1) - at(r, f.cols - 2);
+  }
+  for (int c = 0; c < stride; ++c) {
+    z[c] = 2.0 * z[stride + c] - z[2 * stride + c];
+    z[(f.rows + 1) * stride + c] = 2.0 * z[f.rows * stride + c] - z[(f.rows - 1) * stride + c];
+  }
+}
+
 Terrain::Terrain(GroundGeometry geometry) : geometry_(std::move(geometry)) {
   GroundGeometry& g = geometry_;
   if (g.planes.empty() && g.boxes.empty() && g.heightfields.empty())
@@ -168,6 +206,9 @@ Terrain::Terrain(GroundGeometry geometry) : geometry_(std::move(geometry)) {
   for (std::size_t i = 0; i < g.boxes.size(); ++i) validateBox(g.boxes[i], indexed("boxes", i));
   for (std::size_t i = 0; i < g.heightfields.size(); ++i) validateHeightfield(g.heightfields[i], indexed("heightfields", i));
   for (std::size_t i = 0; i < g.patches.size(); ++i) validatePatch(g.patches[i], indexed("patches", i));
+  for (const GroundBox& b : g.boxes) boxFrames_.push_back({yawRotation(b.yaw)});
+  fields_.reserve(g.heightfields.size());
+  for (const GroundHeightfield& f : g.heightfields) fields_.emplace_back(f);
   lowest_ = std::numeric_limits<double>::infinity();
   for (const GroundBox& b : g.boxes) lowest_ = std::min(lowest_, b.centre.z() - b.halfExtents.z());
   for (const GroundHeightfield& f : g.heightfields) lowest_ = std::min(lowest_, f.base);
@@ -187,16 +228,16 @@ void Terrain::query(const Vec3& centre, double radius, GroundQuery& out) const {
       out.constantNormal = true;
     }
   }
-  for (const GroundBox& b : geometry_.boxes) {
+  for (std::size_t i = 0; i < geometry_.boxes.size(); ++i) {
     double d;
-    boxDistance(b, centre, candidate, d);
+    boxDistance(geometry_.boxes[i], boxFrames_[i].rotation, centre, candidate, d);
     if (d < best) {
       best = d;
       out = candidate;
     }
   }
-  for (const GroundHeightfield& f : geometry_.heightfields) {
-    if (!insideRectangle(f, centre.x(), centre.y())) continue;
+  for (const detail::PaddedHeightfield& f : fields_) {
+    if (!insideRectangle(*f.field, centre.x(), centre.y())) continue;
     double d;
     heightfieldDistance(f, centre, candidate, d);
     if (d < best) {
@@ -224,47 +265,23 @@ double Terrain::height(double x, double y) const {
     double z;
     if (planeHeight(p, x, y, z)) best = std::max(best, z);
   }
-  for (const GroundBox& b : geometry_.boxes) {
-    const Vec3 q = yawRotation(b.yaw).transpose() * (Vec3(x, y, b.centre.z()) - b.centre);
+  for (std::size_t i = 0; i < geometry_.boxes.size(); ++i) {
+    const GroundBox& b = geometry_.boxes[i];
+    const Vec3 q = boxFrames_[i].rotation.transpose() * (Vec3(x, y, b.centre.z()) - b.centre);
     if (std::abs(q.x()) <= b.halfExtents.x() && std::abs(q.y()) <= b.halfExtents.y())
       best = std::max(best, b.centre.z() + b.halfExtents.z());
   }
-  for (const GroundHeightfield& f : geometry_.heightfields)
-    if (insideRectangle(f, x, y)) best = std::max(best, sampleHeightfield(f, x, y).height);
+  for (const detail::PaddedHeightfield& f : fields_)
+    if (insideRectangle(*f.field, x, y)) best = std::max(best, sample(f, x, y).height);
   return best == -std::numeric_limits<double>::infinity() ? lowest_ : best;
 }
 
 HeightfieldSample sampleHeightfield(const GroundHeightfield& f, double x, double y) {
-  const double dx = f.sizeX / (f.cols - 1), dy = f.sizeY / (f.rows - 1);
-  int c, r;
-  double t, s;
-  cell((x - f.origin.x()) / dx, f.cols, c, t);
-  cell((y - f.origin.y()) / dy, f.rows, r, s);
-  const CubicWeights wx = catmullRom(t), wy = catmullRom(s);
-  double z = 0.0, zx = 0.0, zy = 0.0, zxx = 0.0, zxy = 0.0, zyy = 0.0;
-  for (int b = 0; b < 4; ++b) {
-    double row = 0.0, rowD = 0.0, rowDD = 0.0;  // along x, at row r - 1 + b
-    for (int a = 0; a < 4; ++a) {
-      const double sample = extendedSample(f, r - 1 + b, c - 1 + a);
-      row += wx.w[a] * sample;
-      rowD += wx.d[a] * sample;
-      rowDD += wx.dd[a] * sample;
-    }
-    z += wy.w[b] * row;
-    zx += wy.w[b] * rowD;
-    zxx += wy.w[b] * rowDD;
-    zy += wy.d[b] * row;
-    zxy += wy.d[b] * rowD;
-    zyy += wy.dd[b] * row;
-  }
-  HeightfieldSample out;
-  out.height = z;
-  out.gradient << zx / dx, zy / dy;
-  out.hessian << zxx / (dx * dx), zxy / (dx * dy), zxy / (dx * dy), zyy / (dy * dy);
-  return out;
+  return sample(detail::PaddedHeightfield(f), x, y);
 }
 
 double heightfieldMismatch(const GroundHeightfield& f) {
+  const detail::PaddedHeightfield padded(f);
   // The curvature bound M: the largest |eigenvalue| of the interpolant's Hessian on a 5 x 5
   // sampling of each cell (the Hessian's entries are polynomials of degree <= 4 in the cell
   // parameters), with a 25% margin. A triangle of the grid lies in a disc of radius l / 2 (l the
@@ -276,7 +293,7 @@ double heightfieldMismatch(const GroundHeightfield& f) {
     for (int c = 0; c + 1 < f.cols; ++c)
       for (int i = 0; i <= 4; ++i)
         for (int j = 0; j <= 4; ++j) {
-          const HeightfieldSample h = sampleHeightfield(f, f.origin.x() + (c + 0.25 * j) * dx, f.origin.y() + (r + 0.25 * i) * dy);
+          const HeightfieldSample h = sample(padded, f.origin.x() + (c + 0.25 * j) * dx, f.origin.y() + (r + 0.25 * i) * dy);
           const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(h.hessian, Eigen::EigenvaluesOnly);
           worst = std::max(worst, eig.eigenvalues().cwiseAbs().maxCoeff());
         }

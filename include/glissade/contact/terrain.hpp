@@ -50,9 +50,24 @@
 // normals (normalized if within 1e-6), positive half extents and sizes, rows and cols >= 2 with
 // rows * cols finite heights, base below every height, min <= max and mu > 0 for patches, at
 // least one plane, box or heightfield). Immutable and shared; query() does not allocate or throw.
+#include <vector>
+
 #include "glissade/contact/ground.hpp"
 
 namespace glissade {
+
+namespace detail {
+/// A heightfield's samples with one ring of ghost samples (linear extrapolation past the border,
+/// which makes the border slopes one-sided), the cell sizes and their inverses: what sampling
+/// reads, laid out once.
+struct PaddedHeightfield {
+  explicit PaddedHeightfield(const GroundHeightfield& field);
+  const GroundHeightfield* field;
+  int stride;                  ///< cols + 2
+  std::vector<double> z;       ///< (rows + 2) x (cols + 2), row-major
+  double dx, dy, invDx, invDy;
+};
+}  // namespace detail
 
 /// The gap reported where no primitive applies [m].
 inline constexpr double kNoGroundGap = 1e3;
@@ -60,6 +75,8 @@ inline constexpr double kNoGroundGap = 1e3;
 class Terrain final : public Ground {
  public:
   explicit Terrain(GroundGeometry geometry);
+  Terrain(const Terrain&) = delete;  // fields_ point into geometry_
+  Terrain& operator=(const Terrain&) = delete;
 
   std::string type() const override { return "terrain"; }
   void query(const Vec3& centre, double radius, GroundQuery& out) const override;
@@ -67,7 +84,12 @@ class Terrain final : public Ground {
   GroundGeometry geometry() const override { return geometry_; }
 
  private:
+  struct BoxFrame {
+    Mat3 rotation;  ///< R_z(yaw)
+  };
   GroundGeometry geometry_;
+  std::vector<BoxFrame> boxFrames_;                   ///< per box
+  std::vector<detail::PaddedHeightfield> fields_;     ///< per heightfield (pointing into geometry_)
   double lowest_;  ///< the lowest point of the geometry [m] (height() where nothing is below)
 };
 
