@@ -35,13 +35,14 @@ void contactSolve(benchmark::State& state, std::vector<FootState> feet, bool war
   std::normal_distribution<double> noise(0.0, 0.02);
   ConeQpSolver solver(8);
   std::vector<ConeQpProblem> problems;
-  std::vector<Eigen::VectorXd> guesses;
+  std::vector<Eigen::VectorXd> guesses, mus;
   for (int k = 0; k < kInstances; ++k) {
     problems.push_back(glissade::testing::contactProblem(robot, feet, rng));
+    mus.push_back(glissade::testing::uniformMu(problems.back().c, problems.back().mu));
     ConeQpProblem previous = problems.back();
     for (Eigen::Index i = 0; i < previous.c.size(); ++i) previous.c[i] *= 1.0 + noise(rng);
     Eigen::VectorXd guess = Eigen::VectorXd::Zero(previous.c.size());
-    solver.solve(previous.G, previous.c, previous.mu, guess, {}, model);
+    solver.solve(previous.G, previous.c, mus.back(), guess, {}, model);
     guesses.push_back(guess);
   }
   ConeQpOptions options;
@@ -51,7 +52,7 @@ void contactSolve(benchmark::State& state, std::vector<FootState> feet, bool war
   for (auto _ : state) {
     const int k = static_cast<int>(solves % kInstances);
     if (warm) f = guesses[k];
-    const auto result = solver.solve(problems[k].G, problems[k].c, problems[k].mu, f, options, model);
+    const auto result = solver.solve(problems[k].G, problems[k].c, mus[k], f, options, model);
     benchmark::DoNotOptimize(f.data());
     benchmark::ClobberMemory();
     iterations += result.iterations;

@@ -40,7 +40,7 @@ endfunction()
 
 # Test-only helpers (allocation counter, random trees); finite differences live in the library.
 add_library(glissade_testing STATIC support/allocation_counter.cpp support/random_model.cpp
-  support/command_runner.cpp support/dome_ground.cpp support/scaled_robot.cpp)
+  support/command_runner.cpp support/dome_ground.cpp support/patch_ground.cpp support/scaled_robot.cpp)
 target_include_directories(glissade_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(glissade_testing PUBLIC glissade_contact GTest::gtest)
 

@@ -157,6 +157,10 @@ void bindStepper(py::module_& m) {
                              py::return_value_policy::reference_internal, "(3 nc, nv) in the contact frames, at the half step")
       .def_property_readonly("gaps", [](StepperData& d) -> Eigen::VectorXd& { return d.gaps; },
                              py::return_value_policy::reference_internal, "(nc,) [m] at the half step")
+      .def_property_readonly("mu", [](StepperData& d) -> Eigen::VectorXd& { return d.mu; },
+                             py::return_value_policy::reference_internal,
+                             "(nc,) Coulomb coefficient of each contact at the half step: the ground's where it sets one, else "
+                             "the contact options' mu [-]")
       .def_property_readonly("impulses", [](StepperData& d) -> Eigen::VectorXd& { return d.f; },
                              py::return_value_policy::reference_internal, "(3 nc,) contact frames (t1, t2, n) [N s]")
       .def_property_readonly("velocities", [](StepperData& d) -> Eigen::VectorXd& { return d.y; },

@@ -26,20 +26,20 @@ void enforceInsideCone(Eigen::Vector3d& f, double mu) {
   }
 }
 
-void projectOntoConeProduct(const Eigen::Ref<const Eigen::VectorXd>& z, double mu,
-                            Eigen::Ref<Eigen::VectorXd> p) {
+void projectOntoConeProduct(const Eigen::Ref<const Eigen::VectorXd>& z,
+                            const Eigen::Ref<const Eigen::VectorXd>& mu, Eigen::Ref<Eigen::VectorXd> p) {
   for (Eigen::Index i = 0; i < z.size() / 3; ++i) {
     const Eigen::Vector3d zi = z.segment<3>(3 * i);
-    p.segment<3>(3 * i) = projectOntoCone(zi, mu);
+    p.segment<3>(3 * i) = projectOntoCone(zi, mu[i]);
   }
 }
 
-void coneProductProjectionJacobian(const Eigen::Ref<const Eigen::VectorXd>& z, double mu,
-                                   Eigen::Ref<Eigen::MatrixXd> D) {
+void coneProductProjectionJacobian(const Eigen::Ref<const Eigen::VectorXd>& z,
+                                   const Eigen::Ref<const Eigen::VectorXd>& mu, Eigen::Ref<Eigen::MatrixXd> D) {
   D.setZero();
   for (Eigen::Index i = 0; i < z.size() / 3; ++i) {
     const Eigen::Vector3d zi = z.segment<3>(3 * i);
-    D.block<3, 3>(3 * i, 3 * i) = projectOntoConeWithJacobian(zi, mu).jacobian;
+    D.block<3, 3>(3 * i, 3 * i) = projectOntoConeWithJacobian(zi, mu[i]).jacobian;
   }
 }
 

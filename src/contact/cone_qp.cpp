@@ -43,7 +43,7 @@ struct RawResidual {
 // contact by contact. Together the passes do the work of one: |G| |f| in the first, G f in the
 // second.
 RawResidual rawResidual(const Eigen::Ref<const Eigen::MatrixXd>& G,
-                        const Eigen::Ref<const Eigen::VectorXd>& c, double mu,
+                        const Eigen::Ref<const Eigen::VectorXd>& c, const Eigen::Ref<const Eigen::VectorXd>& mu,
                         const Eigen::Ref<const Eigen::VectorXd>& f, FrictionModel model) {
   RawResidual r;
   const Index nc = c.size() / 3;
@@ -63,13 +63,14 @@ RawResidual rawResidual(const Eigen::Ref<const Eigen::MatrixXd>& G,
   for (Index i = 0; i < nc; ++i) {
     Vec3 y = c.segment<3>(3 * i);
     for (Index j = 0; j < nc; ++j) y.noalias() += G.block<3, 3>(3 * i, 3 * j) * f.segment<3>(3 * j);
-    if (model == FrictionModel::Coulomb) y = deSaxceVelocity(y, mu);
+    const double mui = mu[i];
+    if (model == FrictionModel::Coulomb) y = deSaxceVelocity(y, mui);
     const Vec3 fi = f.segment<3>(3 * i);
-    r.maxDistF = std::max(r.maxDistF, (fi - projectOntoCone(fi, mu)).norm());
-    r.maxDistY = std::max(r.maxDistY, (y - projectOntoCone(y, 1.0 / mu)).norm());
+    r.maxDistF = std::max(r.maxDistF, (fi - projectOntoCone(fi, mui)).norm());
+    r.maxDistY = std::max(r.maxDistY, (y - projectOntoCone(y, 1.0 / mui)).norm());
     r.maxComp = std::max(r.maxComp, std::abs(fi.dot(y)));
     const Vec3 fr = invF * fi;
-    r.maxNatural = std::max(r.maxNatural, (fr - projectOntoCone(fr - invV * y, mu)).norm());
+    r.maxNatural = std::max(r.maxNatural, (fr - projectOntoCone(fr - invV * y, mui)).norm());
   }
   return r;
 }
@@ -91,6 +92,14 @@ ConeQpResidual normalizeResidual(const RawResidual& raw) {
 
 bool validModel(FrictionModel model) {
   return model == FrictionModel::Relaxed || model == FrictionModel::Coulomb;
+}
+
+// One coefficient per contact, each finite and > 0.
+bool validMu(const Eigen::Ref<const Eigen::VectorXd>& mu, Index nc) {
+  if (mu.size() != nc) return false;
+  for (Index i = 0; i < nc; ++i)
+    if (!(std::isfinite(mu[i]) && mu[i] > 0.0)) return false;
+  return true;
 }
 
 }  // namespace
@@ -133,12 +142,12 @@ const char* toString(ContactRegime regime) {
 double ConeQpResidual::max() const { return std::max({primal, dual, complementarity, naturalMap}); }
 
 ConeQpResidual coneQpResidual(const Eigen::Ref<const Eigen::MatrixXd>& G,
-                              const Eigen::Ref<const Eigen::VectorXd>& c, double mu,
+                              const Eigen::Ref<const Eigen::VectorXd>& c, const Eigen::Ref<const Eigen::VectorXd>& mu,
                               const Eigen::Ref<const Eigen::VectorXd>& f, FrictionModel model) {
   const Index n = c.size();
   const bool sizesOk = n % 3 == 0 && G.rows() == n && G.cols() == n && f.size() == n;
   if (!(sizesOk && validModel(model) && allEntriesFinite(G) && allEntriesFinite(c) && allEntriesFinite(f) &&
-        std::isfinite(mu) && mu > 0.0)) {
+        validMu(mu, n / 3))) {
     ConeQpResidual r;
     r.primal = r.dual = r.complementarity = r.naturalMap = kInf;
     return r;
@@ -172,15 +181,15 @@ ContactRegimeInfo classifyContact(const Eigen::Vector3d& f, const Eigen::Vector3
 }
 
 void classifyContacts(const Eigen::Ref<const Eigen::MatrixXd>& G,
-                      const Eigen::Ref<const Eigen::VectorXd>& c, double mu,
+                      const Eigen::Ref<const Eigen::VectorXd>& c, const Eigen::Ref<const Eigen::VectorXd>& mu,
                       const Eigen::Ref<const Eigen::VectorXd>& f, std::span<ContactRegimeInfo> out,
                       double tolerance, FrictionModel model) {
   const ConeQpResidual scales = coneQpResidual(G, c, mu, f);
-  const Index nc = std::min(static_cast<Index>(out.size()), c.size() / 3);
+  const Index nc = std::min({static_cast<Index>(out.size()), c.size() / 3, mu.size()});
   for (Index i = 0; i < nc; ++i) {
     Vec3 y = G.middleRows<3>(3 * i) * f + c.segment<3>(3 * i);
-    if (model == FrictionModel::Coulomb) y = deSaxceVelocity(y, mu);
-    out[i] = classifyContact(f.segment<3>(3 * i), y, mu, scales.forceScale, scales.velocityScale,
+    if (model == FrictionModel::Coulomb) y = deSaxceVelocity(y, mu[i]);
+    out[i] = classifyContact(f.segment<3>(3 * i), y, mu[i], scales.forceScale, scales.velocityScale,
                              tolerance);
   }
 }
@@ -188,19 +197,21 @@ void classifyContacts(const Eigen::Ref<const Eigen::MatrixXd>& G,
 // ---------------------------------------------------------------------------------------------
 // Solver
 //
-// Normalization. With T = diag(t), t = sigma_i (1, 1, 1/mu) on contact i and f = alpha T u:
-//   u in L (standard Lorentz cone)  <=>  f in K_mu,      T y / alpha in L  <=>  y in K_mu*,
+// Normalization. With T = diag(t), t = sigma_i (1, 1, 1/mu_i) on contact i and f = alpha T u:
+//   u_i in L (standard Lorentz cone)  <=>  f_i in K_mu_i,   T_i y_i / alpha in L  <=>  y_i in K_mu_i*,
 //   u^T (T y / alpha) = f^T y / alpha^2,
 // so (1) is equivalent to  min 1/2 u^T P u + q^T u, u in L^nc  with P = T G T, q = T c / alpha.
-// sigma_i = sqrt(3 / trace(S G_ii S)), S = diag(1, 1, 1/mu), gives P's diagonal blocks trace 3
+// sigma_i = sqrt(3 / trace(S G_ii S)), S = diag(1, 1, 1/mu_i), gives P's diagonal blocks trace 3
 // (per-contact Jacobi equilibration: the 3e-5 .. 300 range of the normal entries disappears), and
 // alpha = ||T c||_inf gives ||q||_inf = 1. For the Coulomb problem, w = T y / alpha = P u + q has
-// the modified velocity T y^ / alpha = w + ||w_t|| e_n: De Saxce's map with mu = 1.
+// the modified velocity T y^ / alpha = w + ||w_t|| e_n: De Saxce's map with mu = 1. Every
+// coefficient mu_i is thus absorbed into T: the normalized problem has the same cone for every
+// contact.
 
 struct ConeQpSolver::Problem {
   const Eigen::Ref<const Eigen::MatrixXd>& G;
   const Eigen::Ref<const Eigen::VectorXd>& c;
-  double mu;
+  const Eigen::Ref<const Eigen::VectorXd>& mu;  // nc coefficients
   const ConeQpOptions& options;
   FrictionModel model;
   Incumbent& incumbent;  // where the certified iterates of this problem go
@@ -226,7 +237,7 @@ ConeQpSolver::ConeQpSolver(int maxContacts) : maxContacts_(std::max(0, maxContac
 }
 
 ConeQpResult ConeQpSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& G,
-                                 const Eigen::Ref<const Eigen::VectorXd>& c, double mu,
+                                 const Eigen::Ref<const Eigen::VectorXd>& c, const Eigen::Ref<const Eigen::VectorXd>& mu,
                                  Eigen::Ref<Eigen::VectorXd> f, const ConeQpOptions& options,
                                  FrictionModel model) {
   result_ = ConeQpResult{};
@@ -234,7 +245,7 @@ ConeQpResult ConeQpSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& G,
   const Index n = c.size();
   const bool sizesOk = n % 3 == 0 && n <= 3 * maxContacts_ && G.rows() == n && G.cols() == n &&
                        f.size() == n;
-  if (!sizesOk || !(std::isfinite(mu) && mu > 0.0) || !validModel(model) ||
+  if (!sizesOk || !validMu(mu, n / 3) || !validModel(model) ||
       invalidConeQpOption(options) != nullptr) {
     f.setZero();
     result_.status = ConeQpStatus::InvalidInput;
@@ -277,10 +288,10 @@ ConeQpStatus ConeQpSolver::solveRelaxed(const Problem& pb, bool warm) {
 
 // The Coulomb problem. Newton on the De Saxce natural map from the guess (warm: a certified guess
 // is returned as it is, before f = 0, since several solutions may exist and the caller's branch is
-// kept), then f = 0 (exact when every c_n >= 0: y^ = c + mu |c_t| e_n is then in K*), then
-// (cold) Newton from f = 0. If Newton fails, the fixed point over the shifts: s_i = mu ||y_t,i||
+// kept), then f = 0 (exact when every c_n >= 0: y^_i = c_i + mu_i |c_t,i| e_n is then in K*), then
+// (cold) Newton from f = 0. If Newton fails, the fixed point over the shifts: s_i = mu_i ||y_t,i||
 // at the current iterate, the relaxed problem with c_n,i + s_i solved warm from it; at a fixed
-// point (s = mu ||y_t||) its solution solves the Coulomb problem. The fixed point converges
+// point (s_i = mu_i ||y_t,i||) its solution solves the Coulomb problem. The fixed point converges
 // linearly at best (it contracts at about mu^2 G_tt / (G_nn + mu^2 G_tt) for one decoupled
 // contact) and need not converge, so Newton is retried from its iterates, as the interior point
 // hands over to Newton in the relaxed solve. Every iterate is certified with the Coulomb residual;
@@ -309,7 +320,7 @@ ConeQpStatus ConeQpSolver::solveCoulomb(const Problem& pb, bool warm) {
     if (k > 0) {
       for (Index i = 0; i < nc_; ++i) {
         const Vec3 y = pb.G.middleRows<3>(3 * i) * iterate_.head(n) + pb.c.segment<3>(3 * i);
-        shifted_[3 * i + 2] += pb.mu * std::sqrt(y[0] * y[0] + y[1] * y[1]);
+        shifted_[3 * i + 2] += pb.mu[i] * std::sqrt(y[0] * y[0] + y[1] * y[1]);
       }
     }
     guess_.head(n) = iterate_.head(n);
@@ -331,13 +342,13 @@ ConeQpStatus ConeQpSolver::solveCoulomb(const Problem& pb, bool warm) {
 
 bool ConeQpSolver::normalize(const Problem& pb) {
   const Index n = n_;
-  const double mu2 = pb.mu * pb.mu;
   for (Index i = 0; i < nc_; ++i) {
     const Index k = 3 * i;
-    const double trace = pb.G(k, k) + pb.G(k + 1, k + 1) + pb.G(k + 2, k + 2) / mu2;
+    const double mu = pb.mu[i];
+    const double trace = pb.G(k, k) + pb.G(k + 1, k + 1) + pb.G(k + 2, k + 2) / (mu * mu);
     if (!(trace > 0.0 && std::isfinite(trace))) return false;  // G is not positive definite
     const double sigma = std::sqrt(3.0 / trace);
-    t_.segment<3>(k) << sigma, sigma, sigma / pb.mu;
+    t_.segment<3>(k) << sigma, sigma, sigma / mu;
   }
   const auto t = t_.head(n);
   P_.topLeftCorner(n, n) = t.asDiagonal() * pb.G * t.asDiagonal();
@@ -374,7 +385,7 @@ double ConeQpSolver::certify(const Problem& pb, const Eigen::VectorXd& u) {
   for (Index i = 0; i < nc_; ++i) {
     // f_i = alpha T_i Pi_L(u_i), then made to pass the floating-point cone test exactly.
     Vec3 fi = alpha_ * t_.segment<3>(3 * i).cwiseProduct(projectOntoCone(segment3(u, i), 1.0));
-    enforceInsideCone(fi, pb.mu);
+    enforceInsideCone(fi, pb.mu[i]);
     candidate_.segment<3>(3 * i) = fi;
   }
   if (!allEntriesFinite(candidate_.head(n_))) return kInf;
@@ -409,7 +420,7 @@ bool ConeQpSolver::newtonSolve(const Problem& pb, const Eigen::VectorXd& start) 
   const int maxIterations = coulomb ? pb.options.maxCoulombIterations : pb.options.maxNewtonIterations;
   const int lineSearchSteps = coulomb ? kCoulombLineSearchSteps : kLineSearchSteps;
   int& counter = coulomb ? result_.coulombIterations : result_.newtonIterations;
-  projectOntoConeProduct(start.head(n), 1.0, u_.head(n));
+  for (Index i = 0; i < nc_; ++i) u_.segment<3>(3 * i) = projectOntoCone(segment3(start, i), 1.0);
   double normF = naturalMap(pb, u_, zarg_, F_);
   for (int iteration = 0;; ++iteration) {
     if (certify(pb, u_) <= pb.options.tolerance) return true;

@@ -2,20 +2,20 @@
 
 namespace glissade {
 
-void deSaxceVelocities(const Eigen::Ref<const Eigen::VectorXd>& y, double mu,
+void deSaxceVelocities(const Eigen::Ref<const Eigen::VectorXd>& y, const Eigen::Ref<const Eigen::VectorXd>& mu,
                        Eigen::Ref<Eigen::VectorXd> out) {
   for (Eigen::Index i = 0; i < y.size() / 3; ++i) {
     const Eigen::Vector3d yi = y.segment<3>(3 * i);
-    out.segment<3>(3 * i) = deSaxceVelocity(yi, mu);
+    out.segment<3>(3 * i) = deSaxceVelocity(yi, mu[i]);
   }
 }
 
-void deSaxceJacobians(const Eigen::Ref<const Eigen::VectorXd>& y, double mu,
+void deSaxceJacobians(const Eigen::Ref<const Eigen::VectorXd>& y, const Eigen::Ref<const Eigen::VectorXd>& mu,
                       Eigen::Ref<Eigen::MatrixXd> J) {
   J.setZero();
   for (Eigen::Index i = 0; i < y.size() / 3; ++i) {
     const Eigen::Vector3d yi = y.segment<3>(3 * i);
-    J.block<3, 3>(3 * i, 3 * i) = deSaxceJacobian(yi, mu);
+    J.block<3, 3>(3 * i, 3 * i) = deSaxceJacobian(yi, mu[i]);
   }
 }
 

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "glissade/contact/ground.hpp"
 #include "glissade/dynamics/kinematics.hpp"
 #include "glissade/model/data.hpp"
 #include "glissade/model/state.hpp"
@@ -118,6 +119,8 @@ PlanMetrics computeMetrics(const Model& model, const Plan& plan, const ContactCl
   m.baseYaw = yaw * 180.0 / std::numbers::pi;
 
   Data data = model.createData();
+  std::vector<ContactFrame> frames(nf);
+  Eigen::VectorXd qm(model.nq());
   std::vector<int> openSince(nf, -1);
   std::vector<double> openClearance(nf, 0.0);
   int flight = 0;
@@ -125,6 +128,12 @@ PlanMetrics computeMetrics(const Model& model, const Plan& plan, const ContactCl
     bool allOpen = true;
     double normalSum = 0.0;
     Eigen::Vector2d cop = Eigen::Vector2d::Zero();
+    // Each contact's Coulomb coefficient, as the step used it: from the plan's ground at the
+    // step's midpoint q (+) dt/2 v (stepper.hpp), where the normals were taken.
+    integrate(model, plan.q[n], (0.5 * plan.dt) * plan.v[n], qm);
+    forwardKinematics(model, data, qm);
+    contactKinematics(model, data);
+    contactFrames(model, data, *plan.contact.ground, frames);
     for (int i = 0; i < nf; ++i) {
       const Vec3 F = plan.contactForces[n].col(i), normal = plan.contactNormals[n].col(i);
       const double Fn = normalPart(F, normal);
@@ -132,7 +141,8 @@ PlanMetrics computeMetrics(const Model& model, const Plan& plan, const ContactCl
       const double speed = tangentialPart(plan.contactVelocities[n].col(i), normal).norm();
       m.maxClearance[i] = std::max(m.maxClearance[i], gap);
       m.maxPenetration = std::max(m.maxPenetration, -gap);
-      m.maxConeViolation = std::max(m.maxConeViolation, tangentialPart(F, normal).norm() - plan.contact.mu * Fn);
+      const double mu = frictionCoefficient(frames[i], plan.contact.mu);
+      m.maxConeViolation = std::max(m.maxConeViolation, tangentialPart(F, normal).norm() - mu * Fn);
       const bool open = plan.modes[n][i] == ContactMode::Open;
       if (open) {
         if (openSince[i] < 0) {

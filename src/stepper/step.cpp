@@ -35,6 +35,7 @@ StepperData::StepperData(const Model& model)
   for (Eigen::VectorXd* v : {&w, &dInv, &vNext, &vMean}) *v = Eigen::VectorXd::Zero(nv);
   for (Eigen::VectorXd* v : {&f, &y, &c, &zarg, &worldForces}) *v = Eigen::VectorXd::Zero(m);
   gaps = Eigen::VectorXd::Zero(nc);
+  mu = Eigen::VectorXd::Zero(nc);
   contactJacobian = Eigen::MatrixXd::Zero(m, nv);
   frameTerm = Eigen::MatrixXd::Zero(3, nv);
   JL = Eigen::MatrixXd::Zero(m, nv);
@@ -79,6 +80,7 @@ StepStatus Stepper::step(StepperData& data, const Eigen::Ref<const Eigen::Vector
   contactKinematics(model, dyn);
   contactFrames(model, dyn, *options_.contact.ground, data.frames);
   for (int i = 0; i < nc; ++i) {
+    data.mu[i] = frictionCoefficient(data.frames[i], options_.contact.mu);
     data.gaps[i] = data.frames[i].gap;
     detail::rowsInContactFrame(data.frames[i].rotation, model.supportDofs(model.contact(i).body), dyn.contactJacobian,
                                i, data.contactJacobian);
@@ -106,7 +108,7 @@ StepStatus Stepper::step(StepperData& data, const Eigen::Ref<const Eigen::Vector
   ConeQpOptions qpOptions = options_.contact.qp;
   qpOptions.useInitialGuess = options_.warmStartContacts;
   if (!options_.warmStartContacts) data.f.setZero();
-  if (nc > 0) data.qpResult = data.qp.solve(data.G, data.c, options_.contact.mu, data.f, qpOptions, friction);
+  if (nc > 0) data.qpResult = data.qp.solve(data.G, data.c, data.mu, data.f, qpOptions, friction);
 
   // 4.-5. Velocity update and trapezoidal position update.
   data.vNext = data.w;
@@ -120,7 +122,7 @@ StepStatus Stepper::step(StepperData& data, const Eigen::Ref<const Eigen::Vector
 
   data.y = data.c;
   data.y.noalias() += data.G * data.f;
-  if (nc > 0) classifyContacts(data.G, data.c, options_.contact.mu, data.f, data.regimes, 1e-6, friction);
+  if (nc > 0) classifyContacts(data.G, data.c, data.mu, data.f, data.regimes, 1e-6, friction);
   for (int i = 0; i < nc; ++i) {
     ContactState& s = data.contacts[i];
     const Mat3& R = data.frames[i].rotation;

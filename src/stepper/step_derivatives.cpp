@@ -29,7 +29,6 @@ StepStatus Stepper::stepDerivatives(StepperData& data, const Eigen::Ref<const Ei
   const Model& model = model_;
   const int nq = model.nq(), nv = model.nv(), nu = model.nu(), nc = model.ncontacts();
   const double dt = options_.dt;
-  const double mu = options_.contact.mu;
   Data& dyn = data.dynamics;
   const auto q0 = x.head(nq);
   const auto v0 = x.tail(nv);
@@ -80,16 +79,16 @@ StepStatus Stepper::stepDerivatives(StepperData& data, const Eigen::Ref<const Ei
   const bool coulomb = options_.contact.friction == FrictionModel::Coulomb;
   data.y = data.c;
   data.y.noalias() += data.G * data.f;
-  const ConeQpResidual scales = coneQpResidual(data.G, data.c, mu, data.f);
+  const ConeQpResidual scales = coneQpResidual(data.G, data.c, data.mu, data.f);
   const double F = scales.forceScale > 0.0 ? scales.forceScale : 1.0;
   const double V = scales.velocityScale > 0.0 ? scales.velocityScale : 1.0;
   const double rho = F / V;
   if (coulomb)
-    deSaxceVelocities(data.y, mu, data.zarg);
+    deSaxceVelocities(data.y, data.mu, data.zarg);
   else
     data.zarg = data.y;
   data.zarg = data.f - rho * data.zarg;
-  coneProductProjectionJacobian(data.zarg, mu, data.Dproj);
+  coneProductProjectionJacobian(data.zarg, data.mu, data.Dproj);
 
   // (I - D + K G~) df = K rhs dp with K = rho D (Coulomb: rho D R, R = dy^/dy), D and R block
   // diagonal (one 3 x 3 block per contact). The relaxed branch passes rho D as an expression, so
@@ -102,7 +101,7 @@ StepStatus Stepper::stepDerivatives(StepperData& data, const Eigen::Ref<const Ei
   for (int i = 0; i < nc; ++i) {
     const Mat3 Di = data.Dproj.block<3, 3>(3 * i, 3 * i);
     if (coulomb)
-      contactRows(i, Di, Mat3(rho * Di * deSaxceJacobian(data.y.segment<3>(3 * i), mu)));
+      contactRows(i, Di, Mat3(rho * Di * deSaxceJacobian(data.y.segment<3>(3 * i), data.mu[i])));
     else
       contactRows(i, Di, rho * Di);
   }

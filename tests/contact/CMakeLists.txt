@@ -8,3 +8,5 @@ glissade_add_test(NAME contact_coulomb_test SOURCES test_coulomb.cpp
                   LIBS glissade_contact LABELS unit)
 glissade_add_test(NAME contact_ground_test SOURCES test_ground.cpp
                   LIBS glissade_contact glissade_numerics LABELS unit)
+glissade_add_test(NAME contact_per_contact_mu_test SOURCES test_per_contact_mu.cpp
+                  LIBS glissade_contact LABELS unit)

@@ -46,7 +46,7 @@ inline void expectOptimal(const ConeQpProblem& p, const Eigen::VectorXd& f, doub
     EXPECT_LE(p.mu * std::hypot(vi[0], vi[1]) - vi[2], tol * V) << "v_" << i << " not in K*";
     EXPECT_LE(std::abs(fi.dot(vi)), tol * F * V) << "complementarity of contact " << i;
   }
-  EXPECT_LE(coneQpResidual(p.G, p.c, p.mu, f, model).max(), tol);
+  EXPECT_LE(coneQpResidual(p.G, p.c, uniformMu(p.c, p.mu), f, model).max(), tol);
 }
 
 struct Manufactured {
@@ -114,7 +114,7 @@ inline ConeQpResult solveCold(const ConeQpProblem& p, Eigen::VectorXd& f,
                               FrictionModel model = FrictionModel::Relaxed) {
   ConeQpSolver solver(std::max(1, p.contacts()));
   f = Eigen::VectorXd::Zero(p.c.size());
-  return solver.solve(p.G, p.c, p.mu, f, options, model);
+  return solver.solve(p.G, p.c, uniformMu(p.c, p.mu), f, options, model);
 }
 
 /// Solutions on regime boundaries (no strict complementarity) under `model`: 200 manufactured
@@ -137,7 +137,7 @@ inline void expectDegenerateSolutionsFoundAndFlagged(FrictionModel model, unsign
     expectOptimal(m.problem, f, kAccuracy, model);
     EXPECT_LE((f - m.f).cwiseAbs().maxCoeff(), 1e-8 * std::max(1.0, m.f.cwiseAbs().maxCoeff()));
     std::array<ContactRegimeInfo, 4> info;
-    classifyContacts(m.problem.G, m.problem.c, m.problem.mu, f, info, 1e-6, model);
+    classifyContacts(m.problem.G, m.problem.c, uniformMu(m.problem.c, m.problem.mu), f, info, 1e-6, model);
     for (int i = 0; i < 4; ++i)
       EXPECT_EQ(info[i].regime, regimes[i]) << "contact " << i << " margin " << info[i].margin;
   }

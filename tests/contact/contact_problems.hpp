@@ -27,9 +27,14 @@ namespace glissade::testing {
 struct ConeQpProblem {
   Eigen::MatrixXd G;
   Eigen::VectorXd c;
-  double mu = 0.7;
+  double mu = 0.7;  // the same for every contact
   int contacts() const { return static_cast<int>(c.size() / 3); }
 };
+
+/// The per-contact coefficients of a uniform mu for the contacts of v (3 nc entries: c, f, y, z).
+inline Eigen::VectorXd uniformMu(const Eigen::Ref<const Eigen::VectorXd>& v, double mu) {
+  return Eigen::VectorXd::Constant(v.size() / 3, mu);
+}
 
 struct RobotSketch {
   double baseMass = 30.0;                                       // [kg]

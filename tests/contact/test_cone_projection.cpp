@@ -144,8 +144,8 @@ TEST(ConeProjection, ProductOfConesIsBlockwise) {
   for (int i = 0; i < 4; ++i) z.segment<3>(3 * i) = randomPointIn(regions[i], mu, rng);
   Eigen::VectorXd p(12);
   Eigen::MatrixXd D = Eigen::MatrixXd::Constant(12, 12, 7.0);  // every entry must be written
-  projectOntoConeProduct(z, mu, p);
-  coneProductProjectionJacobian(z, mu, D);
+  projectOntoConeProduct(z, Eigen::VectorXd::Constant(z.size() / 3, mu), p);
+  coneProductProjectionJacobian(z, Eigen::VectorXd::Constant(z.size() / 3, mu), D);
   for (int i = 0; i < 4; ++i) {
     const ConeProjection single = projectOntoConeWithJacobian(z.segment<3>(3 * i), mu);
     EXPECT_EQ(Vector3d(p.segment<3>(3 * i)), single.point);
@@ -155,7 +155,7 @@ TEST(ConeProjection, ProductOfConesIsBlockwise) {
     }
   }
   Eigen::VectorXd inPlace = z;  // p may alias z
-  projectOntoConeProduct(inPlace, mu, inPlace);
+  projectOntoConeProduct(inPlace, Eigen::VectorXd::Constant(inPlace.size() / 3, mu), inPlace);
   EXPECT_EQ(inPlace, p);
 }
 
@@ -194,9 +194,10 @@ TEST(ConeProjection, EnforceInsideConeMakesTheFloatingPointTestPass) {
 TEST(ConeProjection, DoesNotAllocate) {
   Eigen::VectorXd z = Eigen::VectorXd::LinSpaced(24, -1.0, 2.0), p(24);
   Eigen::MatrixXd D(24, 24);
+  const Eigen::VectorXd mu = Eigen::VectorXd::Constant(8, 0.7);
   testing::AllocationCounter counter;
-  projectOntoConeProduct(z, 0.7, p);
-  coneProductProjectionJacobian(z, 0.7, D);
+  projectOntoConeProduct(z, mu, p);
+  coneProductProjectionJacobian(z, mu, D);
   Vector3d f = p.head<3>();
   enforceInsideCone(f, 0.7);
   EXPECT_EQ(counter.count(), 0u);

@@ -32,6 +32,7 @@ using testing::expectOptimal;
 using testing::FootState;
 using testing::kAccuracy;
 using testing::Manufactured;
+using testing::uniformMu;
 using testing::manufacture;
 using testing::solveCold;
 using testing::SpdKind;
@@ -47,10 +48,10 @@ TEST(ConeQpResidual, KnownValuesAndInvariances) {
   VectorXd c(3), f(3);
   c << 0.0, 0.0, 1.0;
   f.setZero();
-  EXPECT_EQ(coneQpResidual(G, c, mu, f).max(), 0.0);  // f = 0, y = c in K*: exact
+  EXPECT_EQ(coneQpResidual(G, c, uniformMu(c, mu), f).max(), 0.0);  // f = 0, y = c in K*: exact
   f << 1.0, 0.0, 0.0;  // outside K: its projection is 0.4 (0.5, 0, 1), at distance sqrt(0.8)
   c << 0.0, 0.0, 0.2;  // y = (1, 0, 0.2): outside K* = K_2, at (1 - 2 * 0.2) / sqrt(5) from it
-  ConeQpResidual r = coneQpResidual(G, c, mu, f);
+  ConeQpResidual r = coneQpResidual(G, c, uniformMu(c, mu), f);
   EXPECT_NEAR(r.primal, std::sqrt(0.8), 1e-15);
   EXPECT_EQ(r.forceScale, 1.0);
   EXPECT_EQ(r.velocityScale, 1.0);  // max(|c| = 0.2, |G||f| = 1)
@@ -60,20 +61,20 @@ TEST(ConeQpResidual, KnownValuesAndInvariances) {
   EXPECT_NEAR(r.naturalMap, 1.0, 1e-15);
   EXPECT_EQ(r.max(), 1.0);
   // Scale invariance: f -> a f, c -> a c and G -> b G, c -> b c.
-  const ConeQpResidual scaled = coneQpResidual(3.0 * G, 7.0 * 3.0 * c, mu, 7.0 * f);
+  const ConeQpResidual scaled = coneQpResidual(3.0 * G, 7.0 * 3.0 * c, uniformMu(c, mu), 7.0 * f);
   EXPECT_NEAR(scaled.primal, r.primal, 1e-15);
   EXPECT_NEAR(scaled.dual, r.dual, 1e-15);
   EXPECT_NEAR(scaled.complementarity, r.complementarity, 1e-15);
   EXPECT_NEAR(scaled.naturalMap, r.naturalMap, 1e-15);
   // c = 0, f = 0: all scales are zero and the residual is 0 (the exact solution).
-  EXPECT_EQ(coneQpResidual(G, VectorXd::Zero(3), mu, VectorXd::Zero(3)).max(), 0.0);
+  EXPECT_EQ(coneQpResidual(G, VectorXd::Zero(3), uniformMu(VectorXd::Zero(3), mu), VectorXd::Zero(3)).max(), 0.0);
   // Non-finite anything, mu <= 0 or inconsistent sizes: +inf.
-  EXPECT_EQ(coneQpResidual(G, c, 0.0, f).max(), kInf);
-  EXPECT_EQ(coneQpResidual(G, c, mu, VectorXd::Zero(6)).max(), kInf);
-  EXPECT_EQ(coneQpResidual(MatrixXd::Identity(2, 2), VectorXd::Zero(2), mu, VectorXd::Zero(2)).max(),
+  EXPECT_EQ(coneQpResidual(G, c, uniformMu(c, 0.0), f).max(), kInf);
+  EXPECT_EQ(coneQpResidual(G, c, uniformMu(c, mu), VectorXd::Zero(6)).max(), kInf);
+  EXPECT_EQ(coneQpResidual(MatrixXd::Identity(2, 2), VectorXd::Zero(2), uniformMu(VectorXd::Zero(2), mu), VectorXd::Zero(2)).max(),
             kInf);
   f[1] = kNaN;
-  EXPECT_EQ(coneQpResidual(G, c, mu, f).max(), kInf);
+  EXPECT_EQ(coneQpResidual(G, c, uniformMu(c, mu), f).max(), kInf);
 }
 
 // A manufactured sliding solution (f on the surface of K, y on the surface of K*, opposed) with
@@ -92,17 +93,17 @@ TEST(ConeQpResidual, NaturalMapSeesARotatedSlidingForce) {
     p.G = Vector3d(0.9, 0.9, 0.4).asDiagonal();
     const Vector3d solution = 1.3 * (mu * e + Vector3d::UnitZ());
     p.c = 0.7 * (mu * Vector3d::UnitZ() - e) - p.G * solution;
-    ASSERT_LE(coneQpResidual(p.G, p.c, mu, solution).max(), 1e-15);
+    ASSERT_LE(coneQpResidual(p.G, p.c, uniformMu(p.c, mu), solution).max(), 1e-15);
 
     const double theta = 1e-7;
     VectorXd f = rotated(solution, theta);
-    const ConeQpResidual r = coneQpResidual(p.G, p.c, mu, f);
+    const ConeQpResidual r = coneQpResidual(p.G, p.c, uniformMu(p.c, mu), f);
     EXPECT_LE(std::max({r.primal, r.dual, r.complementarity}), 1e-13) << "mu " << mu;  // ~theta^2
     EXPECT_GT(r.naturalMap, 1e-3 * theta) << "mu " << mu;
     EXPECT_EQ(r.max(), r.naturalMap);
     // Orders: 10x the angle gives 10x the natural map and 100x the complementarity.
-    const ConeQpResidual r3 = coneQpResidual(p.G, p.c, mu, rotated(solution, 1e-3));
-    const ConeQpResidual r4 = coneQpResidual(p.G, p.c, mu, rotated(solution, 1e-4));
+    const ConeQpResidual r3 = coneQpResidual(p.G, p.c, uniformMu(p.c, mu), rotated(solution, 1e-3));
+    const ConeQpResidual r4 = coneQpResidual(p.G, p.c, uniformMu(p.c, mu), rotated(solution, 1e-4));
     EXPECT_NEAR(r3.naturalMap / r4.naturalMap, 10.0, 0.01);
     EXPECT_NEAR(r3.complementarity / r4.complementarity, 100.0, 0.1);
 
@@ -112,7 +113,7 @@ TEST(ConeQpResidual, NaturalMapSeesARotatedSlidingForce) {
       warm.tolerance = tolerance;
       ConeQpSolver solver(1);
       f = rotated(solution, theta);
-      const ConeQpResult result = solver.solve(p.G, p.c, mu, f, warm);
+      const ConeQpResult result = solver.solve(p.G, p.c, uniformMu(p.c, mu), f, warm);
       ASSERT_TRUE(result.converged()) << toString(result.status);
       EXPECT_GE(result.newtonIterations, 1);
       EXPECT_LE((f - solution).norm(), 1e-12 * solution.norm()) << "mu " << mu;
@@ -166,7 +167,7 @@ TEST(ConeQpExact, SingleContactStick) {
     EXPECT_LE((f - expected).cwiseAbs().maxCoeff(), 1e-12);
     expectOptimal(p, f);
     std::array<ContactRegimeInfo, 1> out;
-    classifyContacts(p.G, p.c, mu, f, out);
+    classifyContacts(p.G, p.c, uniformMu(p.c, mu), f, out);
     EXPECT_EQ(out[0].regime, ContactRegime::Stick);
   }
 }
@@ -194,7 +195,7 @@ TEST(ConeQpExact, SingleContactSlideClosedForm) {
     EXPECT_NEAR(y[2], mu * std::hypot(y[0], y[1]), 1e-11);
     EXPECT_GT(y[2], 0.0);  // the relaxation's separating normal velocity
     std::array<ContactRegimeInfo, 1> out;
-    classifyContacts(p.G, p.c, mu, f, out);
+    classifyContacts(p.G, p.c, uniformMu(p.c, mu), f, out);
     EXPECT_EQ(out[0].regime, ContactRegime::Slide);
   }
 }
@@ -210,7 +211,7 @@ TEST(ConeQpExact, SingleContactSeparatingGetsExactlyZero) {
   EXPECT_EQ(r.iterations, 0);
   EXPECT_EQ(r.residual, 0.0);
   std::array<ContactRegimeInfo, 1> out;
-  classifyContacts(p.G, p.c, p.mu, f, out);
+  classifyContacts(p.G, p.c, uniformMu(p.c, p.mu), f, out);
   EXPECT_EQ(out[0].regime, ContactRegime::Separated);
 }
 
@@ -242,7 +243,7 @@ TEST(ConeQpRegimes, ManufacturedStickSlideSeparatedOnAQuadruped) {
       expectOptimal(m.problem, f);
       EXPECT_LE((f - m.f).cwiseAbs().maxCoeff(), 1e-9 * std::max(1.0, m.f.cwiseAbs().maxCoeff()));
       std::array<ContactRegimeInfo, 4> info;
-      classifyContacts(m.problem.G, m.problem.c, m.problem.mu, f, info);
+      classifyContacts(m.problem.G, m.problem.c, uniformMu(m.problem.c, m.problem.mu), f, info);
       for (const ContactRegimeInfo& c : info) {
         EXPECT_EQ(c.regime, regime) << toString(c.regime) << " margin " << c.margin;
         EXPECT_GT(c.margin, 1e-3);
@@ -268,7 +269,7 @@ TEST(ConeQpRegimes, EveryMixOfRegimesAcrossFourContacts) {
       expectOptimal(m.problem, f);
       EXPECT_LE((f - m.f).cwiseAbs().maxCoeff(), 1e-9 * std::max(1.0, m.f.cwiseAbs().maxCoeff()));
       std::array<ContactRegimeInfo, 4> info;
-      classifyContacts(m.problem.G, m.problem.c, mu, f, info);
+      classifyContacts(m.problem.G, m.problem.c, uniformMu(m.problem.c, mu), f, info);
       for (int i = 0; i < 4; ++i) EXPECT_EQ(info[i].regime, regimes[i]) << "contact " << i;
     }
   }
@@ -296,7 +297,7 @@ TEST(ConeQpRandom, RandomSpdTimesRandomC) {
         VectorXd f;
         const ConeQpResult r = solveCold(p, f);
         ASSERT_TRUE(r.converged()) << toString(r.status) << " kind " << static_cast<int>(kind);
-        EXPECT_EQ(r.residual, coneQpResidual(p.G, p.c, mu, f).max());
+        EXPECT_EQ(r.residual, coneQpResidual(p.G, p.c, uniformMu(p.c, mu), f).max());
         expectOptimal(p, f);
         ++solves;
         usedInteriorPoint += r.iterations > 0 ? 1 : 0;
@@ -364,10 +365,10 @@ TEST(ConeQpWarmStart, PreviousStepGuessConvergesFaster) {
     ConeQpProblem next = p;  // the next time step: c moves by 1%
     for (Eigen::Index i = 0; i < next.c.size(); ++i) next.c[i] *= 1.0 + noise(rng);
     VectorXd f = VectorXd::Zero(12);
-    ASSERT_TRUE(solver.solve(p.G, p.c, p.mu, f).converged());
+    ASSERT_TRUE(solver.solve(p.G, p.c, uniformMu(p.c, p.mu), f).converged());
     VectorXd fCold = VectorXd::Zero(12);
-    const ConeQpResult cold = solver.solve(next.G, next.c, next.mu, fCold);
-    const ConeQpResult r = solver.solve(next.G, next.c, next.mu, f, warm);
+    const ConeQpResult cold = solver.solve(next.G, next.c, uniformMu(next.c, next.mu), fCold);
+    const ConeQpResult r = solver.solve(next.G, next.c, uniformMu(next.c, next.mu), f, warm);
     ASSERT_TRUE(cold.converged() && r.converged());
     expectOptimal(next, f);
     EXPECT_LE((f - fCold).cwiseAbs().maxCoeff(), 1e-8 * fCold.cwiseAbs().maxCoeff());
@@ -385,18 +386,18 @@ TEST(ConeQpWarmStart, ExactGuessReturnsAtOnceAndBadGuessesAreHarmless) {
       rng);
   ConeQpSolver solver(4);
   VectorXd f = VectorXd::Zero(12);
-  ASSERT_TRUE(solver.solve(p.G, p.c, p.mu, f).converged());
+  ASSERT_TRUE(solver.solve(p.G, p.c, uniformMu(p.c, p.mu), f).converged());
   const VectorXd solution = f;
   ConeQpOptions warm;
   warm.useInitialGuess = true;
-  ConeQpResult r = solver.solve(p.G, p.c, p.mu, f, warm);
+  ConeQpResult r = solver.solve(p.G, p.c, uniformMu(p.c, p.mu), f, warm);
   ASSERT_TRUE(r.converged());
   EXPECT_EQ(r.iterations + r.newtonIterations, 0);
   EXPECT_LE((f - solution).cwiseAbs().maxCoeff(), 1e-15 * solution.cwiseAbs().maxCoeff());
   for (const VectorXd& guess : {VectorXd(VectorXd::Constant(12, 1e6)), VectorXd(-solution),
                                 VectorXd(VectorXd::Constant(12, kNaN))}) {
     f = guess;
-    r = solver.solve(p.G, p.c, p.mu, f, warm);
+    r = solver.solve(p.G, p.c, uniformMu(p.c, p.mu), f, warm);
     ASSERT_TRUE(r.converged()) << toString(r.status);
     expectOptimal(p, f);
   }
@@ -434,7 +435,7 @@ TEST(ConeQpRobustness, ZeroCGivesZero) {
   p.c = VectorXd::Zero(12);
   VectorXd f = VectorXd::Constant(12, 3.0);
   ConeQpSolver solver(4);
-  const ConeQpResult r = solver.solve(p.G, p.c, p.mu, f);
+  const ConeQpResult r = solver.solve(p.G, p.c, uniformMu(p.c, p.mu), f);
   EXPECT_TRUE(r.converged());
   EXPECT_EQ(f, VectorXd::Zero(12));
   EXPECT_EQ(r.residual, 0.0);
@@ -468,7 +469,7 @@ TEST(ConeQpRobustness, NonFiniteInputReturnsZeroAndAStatus) {
     if (which == 2) bad.c[5] = kNaN;
     if (which == 3) bad.c[11] = -kInf;
     VectorXd f = VectorXd::Constant(12, 1.0);
-    const ConeQpResult r = solver.solve(bad.G, bad.c, bad.mu, f);
+    const ConeQpResult r = solver.solve(bad.G, bad.c, uniformMu(bad.c, bad.mu), f);
     EXPECT_EQ(r.status, ConeQpStatus::NonFiniteInput);
     EXPECT_FALSE(r.converged());
     EXPECT_EQ(f, VectorXd::Zero(12));
@@ -481,25 +482,25 @@ TEST(ConeQpRobustness, InvalidInputReturnsZeroAndAStatus) {
                                                   std::vector<FootState>(4, FootState::Stick), rng);
   ConeQpSolver solver(4);
   VectorXd f = VectorXd::Constant(12, 1.0);
-  EXPECT_EQ(solver.solve(p.G, p.c, 0.0, f).status, ConeQpStatus::InvalidInput);
+  EXPECT_EQ(solver.solve(p.G, p.c, uniformMu(p.c, 0.0), f).status, ConeQpStatus::InvalidInput);
   EXPECT_EQ(f, VectorXd::Zero(12));
-  EXPECT_EQ(solver.solve(p.G, p.c, kNaN, f).status, ConeQpStatus::InvalidInput);
-  EXPECT_EQ(solver.solve(p.G.topLeftCorner(9, 9), p.c, p.mu, f).status, ConeQpStatus::InvalidInput);
+  EXPECT_EQ(solver.solve(p.G, p.c, uniformMu(p.c, kNaN), f).status, ConeQpStatus::InvalidInput);
+  EXPECT_EQ(solver.solve(p.G.topLeftCorner(9, 9), p.c, uniformMu(p.c, p.mu), f).status, ConeQpStatus::InvalidInput);
   VectorXd wrong = VectorXd::Constant(9, 1.0);
-  EXPECT_EQ(solver.solve(p.G, p.c, p.mu, wrong).status, ConeQpStatus::InvalidInput);
+  EXPECT_EQ(solver.solve(p.G, p.c, uniformMu(p.c, p.mu), wrong).status, ConeQpStatus::InvalidInput);
   EXPECT_EQ(wrong, VectorXd::Zero(9));
   ConeQpSolver small(3);  // too many contacts for its workspace
-  EXPECT_EQ(small.solve(p.G, p.c, p.mu, f).status, ConeQpStatus::InvalidInput);
+  EXPECT_EQ(small.solve(p.G, p.c, uniformMu(p.c, p.mu), f).status, ConeQpStatus::InvalidInput);
   ConeQpOptions bad;
   bad.tolerance = -1.0;
-  EXPECT_EQ(solver.solve(p.G, p.c, p.mu, f, bad).status, ConeQpStatus::InvalidInput);
+  EXPECT_EQ(solver.solve(p.G, p.c, uniformMu(p.c, p.mu), f, bad).status, ConeQpStatus::InvalidInput);
   VectorXd c10 = VectorXd::Ones(10);
   VectorXd f10(10);
-  EXPECT_EQ(solver.solve(MatrixXd::Identity(10, 10), c10, p.mu, f10).status,
+  EXPECT_EQ(solver.solve(MatrixXd::Identity(10, 10), c10, uniformMu(c10, p.mu), f10).status,
             ConeQpStatus::InvalidInput);
   // No contacts at all: trivially solved.
   VectorXd none(0);
-  EXPECT_TRUE(solver.solve(MatrixXd(0, 0), VectorXd(0), p.mu, none).converged());
+  EXPECT_TRUE(solver.solve(MatrixXd(0, 0), VectorXd(0), uniformMu(VectorXd(0), p.mu), none).converged());
 }
 
 // G that is not positive definite: whatever the status, f is finite and in the cone, and
@@ -517,9 +518,9 @@ TEST(ConeQpRobustness, NotPositiveDefiniteNeverYieldsNaN) {
     if (k % 7 == 0) G(2, 2) = -1.0;           // and a negative normal diagonal entry
     const VectorXd c = testing::randomVector(12, 1.0, rng);
     VectorXd f = VectorXd::Zero(12);
-    const ConeQpResult r = solver.solve(G, c, 0.7, f);
+    const ConeQpResult r = solver.solve(G, c, uniformMu(c, 0.7), f);
     expectInCone(f, 0.7);
-    EXPECT_EQ(r.residual, coneQpResidual(G, c, 0.7, f).max());
+    EXPECT_EQ(r.residual, coneQpResidual(G, c, uniformMu(c, 0.7), f).max());
     if (r.converged()) {
       EXPECT_LE(r.residual, ConeQpOptions{}.tolerance);
     }
@@ -541,7 +542,7 @@ TEST(ConeQpRobustness, IterationLimitReturnsTheBestIterateInTheCone) {
     VectorXd f;
     const ConeQpResult r = solveCold(p, f, options);
     expectInCone(f, p.mu);
-    EXPECT_EQ(r.residual, coneQpResidual(p.G, p.c, p.mu, f).max());
+    EXPECT_EQ(r.residual, coneQpResidual(p.G, p.c, uniformMu(p.c, p.mu), f).max());
     if (r.status == ConeQpStatus::MaxIterations) {
       ++limited;
       EXPECT_GT(r.residual, options.tolerance);
@@ -573,15 +574,17 @@ TEST(ConeQpAllocation, SolveResidualAndClassifyDoNotAllocate) {
   ipmOnly.tolerance = 1e-6;
   std::array<ContactRegimeInfo, 8> regimes;
   std::array<ConeQpResult, 6> results;
+  const VectorXd mu4 = uniformMu(quad.c, quad.mu), mu8 = uniformMu(oct.c, oct.mu);
+  const VectorXd muHard = uniformMu(hard.c, hard.mu), negative = uniformMu(quad.c, -1.0);
   testing::AllocationCounter counter;
-  results[0] = solver.solve(quad.G, quad.c, quad.mu, f4);
-  results[1] = solver.solve(quad.G, quad.c, quad.mu, f4, warm);
-  results[2] = solver.solve(oct.G, oct.c, oct.mu, f8);
-  results[3] = solver.solve(hard.G, hard.c, hard.mu, fh);
-  results[4] = solver.solve(oct.G, oct.c, oct.mu, fi, ipmOnly);
-  results[5] = solver.solve(quad.G, quad.c, -1.0, f4);  // an error path too
-  const double r = coneQpResidual(oct.G, oct.c, oct.mu, f8).max();
-  classifyContacts(oct.G, oct.c, oct.mu, f8, regimes);
+  results[0] = solver.solve(quad.G, quad.c, mu4, f4);
+  results[1] = solver.solve(quad.G, quad.c, mu4, f4, warm);
+  results[2] = solver.solve(oct.G, oct.c, mu8, f8);
+  results[3] = solver.solve(hard.G, hard.c, muHard, fh);
+  results[4] = solver.solve(oct.G, oct.c, mu8, fi, ipmOnly);
+  results[5] = solver.solve(quad.G, quad.c, negative, f4);  // an error path too
+  const double r = coneQpResidual(oct.G, oct.c, mu8, f8).max();
+  classifyContacts(oct.G, oct.c, mu8, f8, regimes);
   EXPECT_EQ(counter.count(), 0u);
   for (int k = 0; k < 5; ++k) EXPECT_TRUE(results[k].converged()) << k;
   EXPECT_GT(results[3].iterations + results[4].iterations, 0);  // the interior point ran
@@ -612,7 +615,7 @@ TEST(ConeQpFuzz, TenThousandRandomProblems) {
       p.c = testing::randomVector(3 * nc, std::pow(10.0, 6.0 * u(rng) - 3.0), rng);
     }
     VectorXd f = VectorXd::Zero(3 * nc);
-    const ConeQpResult r = solver.solve(p.G, p.c, p.mu, f);
+    const ConeQpResult r = solver.solve(p.G, p.c, uniformMu(p.c, p.mu), f);
     ASSERT_TRUE(f.allFinite());
     for (int i = 0; i < nc; ++i) ASSERT_TRUE(insideCone(contactOf(f, i), p.mu));
     if (!r.converged()) ++notConverged;

@@ -147,7 +147,7 @@ double restingForce(double gap, bool drift, FrictionModel model = FrictionModel:
   addContactTerms(Eigen::VectorXd::Constant(1, gap), dt, o, G, c);
   ConeQpSolver solver(1);
   Eigen::VectorXd f(3);
-  const ConeQpResult result = solver.solve(G, c, o.mu, f, {}, model);
+  const ConeQpResult result = solver.solve(G, c, Eigen::VectorXd::Constant(1, o.mu), f, {}, model);
   EXPECT_TRUE(result.converged());
   EXPECT_NEAR(f[0], 0.0, 1e-15);
   EXPECT_NEAR(f[1], 0.0, 1e-15);

@@ -38,6 +38,7 @@ using testing::Manufactured;
 using testing::manufacture;
 using testing::solveCold;
 using testing::SpdKind;
+using testing::uniformMu;
 
 constexpr FrictionModel kCoulomb = FrictionModel::Coulomb;
 constexpr FrictionModel kRelaxed = FrictionModel::Relaxed;
@@ -84,16 +85,16 @@ TEST(DeSaxce, ProductOfContacts) {
   VectorXd y(9);
   y << 1.0, 2.0, -0.5, 0.0, 0.0, 0.3, -0.2, 0.1, 0.0;
   VectorXd out(9);
-  deSaxceVelocities(y, mu, out);
+  deSaxceVelocities(y, uniformMu(y, mu), out);
   MatrixXd J = MatrixXd::Constant(9, 9, 7.0);
-  deSaxceJacobians(y, mu, J);
+  deSaxceJacobians(y, uniformMu(y, mu), J);
   for (int i = 0; i < 3; ++i) {
     EXPECT_EQ(Vector3d(out.segment<3>(3 * i)), deSaxceVelocity(contactOf(y, i), mu));
     EXPECT_EQ(Matrix3d(J.block<3, 3>(3 * i, 3 * i)), deSaxceJacobian(contactOf(y, i), mu));
     J.block<3, 3>(3 * i, 3 * i).setZero();
   }
   EXPECT_EQ(J, MatrixXd::Zero(9, 9));  // block diagonal
-  deSaxceVelocities(y, mu, y);         // in place
+  deSaxceVelocities(y, uniformMu(y, mu), y);         // in place
   EXPECT_EQ(y, out);
 }
 
@@ -109,16 +110,16 @@ TEST(CoulombResidual, TellsTheTwoModelsApart) {
   const Vector3d f(mu, 0.0, 1.0);  // on the surface of K
   const Vector3d yCoulomb(-0.4, 0.0, 0.0), yRelaxed(-0.4, 0.0, 0.2);
   p.c = yCoulomb - f;
-  EXPECT_EQ(coneQpResidual(p.G, p.c, mu, f, kCoulomb).max(), 0.0);
-  EXPECT_GT(coneQpResidual(p.G, p.c, mu, f, kRelaxed).max(), 0.1);
+  EXPECT_EQ(coneQpResidual(p.G, p.c, uniformMu(p.c, mu), f, kCoulomb).max(), 0.0);
+  EXPECT_GT(coneQpResidual(p.G, p.c, uniformMu(p.c, mu), f, kRelaxed).max(), 0.1);
   p.c = yRelaxed - f;
-  EXPECT_LE(coneQpResidual(p.G, p.c, mu, f, kRelaxed).max(), 1e-16);
-  const ConeQpResidual r = coneQpResidual(p.G, p.c, mu, f, kCoulomb);
+  EXPECT_LE(coneQpResidual(p.G, p.c, uniformMu(p.c, mu), f, kRelaxed).max(), 1e-16);
+  const ConeQpResidual r = coneQpResidual(p.G, p.c, uniformMu(p.c, mu), f, kCoulomb);
   // y^ = (-0.4, 0, 0.4) is in K* (y_n >= 0), but f^T y^ = -0.5 0.4 + 0.4 = 0.2 != 0.
   EXPECT_EQ(r.dual, 0.0);
   EXPECT_NEAR(r.complementarity, 0.2, 1e-15);  // F = 1, V = max(|c|, |G||f|) = 1
   // An invalid model value is invalid input.
-  EXPECT_EQ(coneQpResidual(p.G, p.c, mu, f, static_cast<FrictionModel>(7)).max(),
+  EXPECT_EQ(coneQpResidual(p.G, p.c, uniformMu(p.c, mu), f, static_cast<FrictionModel>(7)).max(),
             std::numeric_limits<double>::infinity());
 }
 
@@ -150,7 +151,7 @@ TEST(CoulombExact, SingleContactSlidesWithoutSeparatingVelocity) {
     EXPECT_NEAR(Vector3d(f).head<2>().dot(y.head<2>()), -mu * fn * y.head<2>().norm(), 1e-12);  // max. dissipation
     EXPECT_GT(y.head<2>().dot(p.c.head<2>()), 0.0);
     std::array<ContactRegimeInfo, 1> out;
-    classifyContacts(p.G, p.c, mu, f, out, 1e-6, kCoulomb);
+    classifyContacts(p.G, p.c, uniformMu(p.c, mu), f, out, 1e-6, kCoulomb);
     EXPECT_EQ(out[0].regime, ContactRegime::Slide);
     // The relaxed problem on the same data: more normal impulse and a separating velocity.
     VectorXd fr;
@@ -172,7 +173,7 @@ TEST(CoulombExact, SingleContactSticksAndSeparates) {
     ASSERT_TRUE(solveCoulomb(p, f).converged());
     EXPECT_LE((f - expected).cwiseAbs().maxCoeff(), 1e-12);
     std::array<ContactRegimeInfo, 1> out;
-    classifyContacts(p.G, p.c, mu, f, out, 1e-6, kCoulomb);
+    classifyContacts(p.G, p.c, uniformMu(p.c, mu), f, out, 1e-6, kCoulomb);
     EXPECT_EQ(out[0].regime, ContactRegime::Stick);
     // Moving up, however fast sideways: no impulse at all (the relaxed model still slides when
     // mu |c_t| > c_n, see ConeQpExact.FastTangentialMotionWithPositiveNormalVelocityStillSlides).
@@ -182,7 +183,7 @@ TEST(CoulombExact, SingleContactSticksAndSeparates) {
     EXPECT_EQ(f, VectorXd::Zero(3));
     EXPECT_EQ(r.residual, 0.0);
     EXPECT_EQ(r.coulombIterations + r.fixedPointIterations, 0);
-    classifyContacts(p.G, p.c, mu, f, out, 1e-6, kCoulomb);
+    classifyContacts(p.G, p.c, uniformMu(p.c, mu), f, out, 1e-6, kCoulomb);
     EXPECT_EQ(out[0].regime, ContactRegime::Separated);
     VectorXd fr;
     ASSERT_TRUE(solveCold(p, fr).converged());
@@ -231,8 +232,8 @@ TEST(CoulombExact, TwoSolutionsAndTheWarmStartKeepsItsBranch) {
   ASSERT_GT(Eigen::SelfAdjointEigenSolver<MatrixXd>(p.G).eigenvalues().minCoeff(), 0.0);
   p.c = Vector3d(2.0, 0.0, 0.1);
   const VectorXd slide = Vector3d(-1.0, 0.0, 1.0);
-  EXPECT_LE(coneQpResidual(p.G, p.c, p.mu, slide, kCoulomb).max(), 1e-15);
-  EXPECT_EQ(coneQpResidual(p.G, p.c, p.mu, VectorXd::Zero(3), kCoulomb).max(), 0.0);
+  EXPECT_LE(coneQpResidual(p.G, p.c, uniformMu(p.c, p.mu), slide, kCoulomb).max(), 1e-15);
+  EXPECT_EQ(coneQpResidual(p.G, p.c, uniformMu(p.c, p.mu), VectorXd::Zero(3), kCoulomb).max(), 0.0);
   VectorXd f;
   ASSERT_TRUE(solveCoulomb(p, f).converged());
   EXPECT_EQ(f, VectorXd::Zero(3));
@@ -240,10 +241,10 @@ TEST(CoulombExact, TwoSolutionsAndTheWarmStartKeepsItsBranch) {
   ConeQpOptions warm;
   warm.useInitialGuess = true;
   f = slide;
-  ASSERT_TRUE(solver.solve(p.G, p.c, p.mu, f, warm, kCoulomb).converged());
+  ASSERT_TRUE(solver.solve(p.G, p.c, uniformMu(p.c, p.mu), f, warm, kCoulomb).converged());
   EXPECT_LE((f - slide).cwiseAbs().maxCoeff(), 1e-15);
   std::array<ContactRegimeInfo, 1> out;
-  classifyContacts(p.G, p.c, p.mu, f, out, 1e-6, kCoulomb);
+  classifyContacts(p.G, p.c, uniformMu(p.c, p.mu), f, out, 1e-6, kCoulomb);
   EXPECT_EQ(out[0].regime, ContactRegime::Slide);
 }
 
@@ -261,7 +262,7 @@ TEST(CoulombRegimes, ManufacturedStickSlideSeparatedOnAQuadruped) {
       expectOptimal(m.problem, f, kAccuracy, kCoulomb);
       EXPECT_LE((f - m.f).cwiseAbs().maxCoeff(), 1e-9 * std::max(1.0, m.f.cwiseAbs().maxCoeff()));
       std::array<ContactRegimeInfo, 4> info;
-      classifyContacts(m.problem.G, m.problem.c, m.problem.mu, f, info, 1e-6, kCoulomb);
+      classifyContacts(m.problem.G, m.problem.c, uniformMu(m.problem.c, m.problem.mu), f, info, 1e-6, kCoulomb);
       for (const ContactRegimeInfo& c : info) {
         EXPECT_EQ(c.regime, regime) << toString(c.regime) << " margin " << c.margin;
         EXPECT_GT(c.margin, 1e-3);
@@ -292,7 +293,7 @@ TEST(CoulombRegimes, EveryMixOfRegimesAcrossFourContacts) {
       const Manufactured m = manufacture(G, mu, regimes, rng, kCoulomb);
       const double scale = std::max(1.0, m.f.cwiseAbs().maxCoeff());
       VectorXd f = VectorXd::Zero(12);
-      const ConeQpResult r = solver.solve(m.problem.G, m.problem.c, mu, f, {}, kCoulomb);
+      const ConeQpResult r = solver.solve(m.problem.G, m.problem.c, uniformMu(m.problem.c, mu), f, {}, kCoulomb);
       if (mu > 1.0) {
         if (r.converged()) {
           expectOptimal(m.problem, f, kAccuracy, kCoulomb);
@@ -302,7 +303,7 @@ TEST(CoulombRegimes, EveryMixOfRegimesAcrossFourContacts) {
           expectInCone(f, mu);
         }
         f = m.f;
-        ASSERT_TRUE(solver.solve(m.problem.G, m.problem.c, mu, f, warm, kCoulomb).converged());
+        ASSERT_TRUE(solver.solve(m.problem.G, m.problem.c, uniformMu(m.problem.c, mu), f, warm, kCoulomb).converged());
         EXPECT_LE((f - m.f).cwiseAbs().maxCoeff(), 1e-14 * scale);
         continue;
       }
@@ -310,7 +311,7 @@ TEST(CoulombRegimes, EveryMixOfRegimesAcrossFourContacts) {
       expectOptimal(m.problem, f, kAccuracy, kCoulomb);
       EXPECT_LE((f - m.f).cwiseAbs().maxCoeff(), 1e-9 * scale);
       std::array<ContactRegimeInfo, 4> info;
-      classifyContacts(m.problem.G, m.problem.c, mu, f, info, 1e-6, kCoulomb);
+      classifyContacts(m.problem.G, m.problem.c, uniformMu(m.problem.c, mu), f, info, 1e-6, kCoulomb);
       for (int i = 0; i < 4; ++i) EXPECT_EQ(info[i].regime, regimes[i]) << "contact " << i;
     }
     if (mu > 1.0) {
@@ -353,9 +354,9 @@ TEST(CoulombDerivative, ImplicitDerivativeMatchesCentralDifferences) {
       const Manufactured m = manufacture(G, 0.7, regimes, rng, model);
       const ConeQpProblem& p = m.problem;
       VectorXd f = m.f;
-      ASSERT_TRUE(solver.solve(p.G, p.c, p.mu, f, precise, model).converged());
+      ASSERT_TRUE(solver.solve(p.G, p.c, uniformMu(p.c, p.mu), f, precise, model).converged());
       std::array<ContactRegimeInfo, 4> info;
-      classifyContacts(p.G, p.c, p.mu, f, info, 1e-6, model);
+      classifyContacts(p.G, p.c, uniformMu(p.c, p.mu), f, info, 1e-6, model);
       for (int i = 0; i < 4; ++i) {
         ASSERT_EQ(info[i].regime, regimes[i]);
         ASSERT_GT(info[i].margin, 1e-3);
@@ -364,16 +365,16 @@ TEST(CoulombDerivative, ImplicitDerivativeMatchesCentralDifferences) {
       VectorXd yhat(12);
       MatrixXd Rj(12, 12), D(12, 12);
       if (model == kCoulomb) {
-        deSaxceVelocities(y, p.mu, yhat);
-        deSaxceJacobians(y, p.mu, Rj);
+        deSaxceVelocities(y, uniformMu(y, p.mu), yhat);
+        deSaxceJacobians(y, uniformMu(y, p.mu), Rj);
       } else {
         yhat = y;
         Rj.setIdentity();
       }
-      const ConeQpResidual scales = coneQpResidual(p.G, p.c, p.mu, f, model);
+      const ConeQpResidual scales = coneQpResidual(p.G, p.c, uniformMu(p.c, p.mu), f, model);
       const double F = scales.forceScale > 0.0 ? scales.forceScale : 1.0;  // zero scales count as 1
       const double rho = F / scales.velocityScale;
-      coneProductProjectionJacobian(f - rho * yhat, p.mu, D);
+      coneProductProjectionJacobian(f - rho * yhat, uniformMu(f - rho * yhat, p.mu), D);
       const MatrixXd W = MatrixXd::Identity(12, 12) - D + rho * D * Rj * p.G;
       const MatrixXd dfdc = -W.partialPivLu().solve(rho * D * Rj);
       MatrixXd fd(12, 12);
@@ -383,8 +384,8 @@ TEST(CoulombDerivative, ImplicitDerivativeMatchesCentralDifferences) {
         cPlus[j] += h;
         cMinus[j] -= h;
         VectorXd fPlus = f, fMinus = f;
-        ASSERT_TRUE(solver.solve(p.G, cPlus, p.mu, fPlus, precise, model).converged());
-        ASSERT_TRUE(solver.solve(p.G, cMinus, p.mu, fMinus, precise, model).converged());
+        ASSERT_TRUE(solver.solve(p.G, cPlus, uniformMu(cPlus, p.mu), fPlus, precise, model).converged());
+        ASSERT_TRUE(solver.solve(p.G, cMinus, uniformMu(cMinus, p.mu), fMinus, precise, model).converged());
         fd.col(j) = (fPlus - fMinus) / (2.0 * h);
       }
       EXPECT_LE((dfdc - fd).cwiseAbs().maxCoeff(), 1e-6 * std::max(1.0, fd.cwiseAbs().maxCoeff()))
@@ -409,11 +410,11 @@ TEST(CoulombRandom, RealisticRobotsInEveryFootState) {
                                                                : testing::standingRobot(nc),
                                                     states, rng);
     VectorXd f = VectorXd::Zero(3 * nc);
-    const ConeQpResult r = solver.solve(p.G, p.c, p.mu, f, {}, kCoulomb);
+    const ConeQpResult r = solver.solve(p.G, p.c, uniformMu(p.c, p.mu), f, {}, kCoulomb);
     ASSERT_TRUE(r.converged()) << toString(r.status) << " case " << k;
     expectOptimal(p, f, kAccuracy, kCoulomb);
     std::vector<ContactRegimeInfo> info(nc);
-    classifyContacts(p.G, p.c, p.mu, f, info, 1e-6, kCoulomb);
+    classifyContacts(p.G, p.c, uniformMu(p.c, p.mu), f, info, 1e-6, kCoulomb);
     const VectorXd y = p.G * f + p.c;
     for (int i = 0; i < nc; ++i) {
       if (info[i].regime != ContactRegime::Slide) continue;
@@ -442,9 +443,9 @@ TEST(CoulombRandom, RandomSpdTimesRandomC) {
         p.G = testing::randomSpd(nc, kind, rng);
         p.c = testing::randomVector(3 * nc, 1.0, rng);
         VectorXd f = VectorXd::Zero(3 * nc);
-        const ConeQpResult r = solver.solve(p.G, p.c, mu, f, {}, kCoulomb);
+        const ConeQpResult r = solver.solve(p.G, p.c, uniformMu(p.c, mu), f, {}, kCoulomb);
         expectInCone(f, mu);
-        EXPECT_EQ(r.residual, coneQpResidual(p.G, p.c, mu, f, kCoulomb).max());
+        EXPECT_EQ(r.residual, coneQpResidual(p.G, p.c, uniformMu(p.c, mu), f, kCoulomb).max());
         ++solves;
         if (r.converged()) {
           ++converged;
@@ -479,17 +480,17 @@ TEST(CoulombRobustness, WarmStarts) {
     ConeQpProblem next = p;
     for (Eigen::Index i = 0; i < next.c.size(); ++i) next.c[i] *= 1.0 + noise(rng);
     VectorXd f = VectorXd::Zero(12);
-    ASSERT_TRUE(solver.solve(p.G, p.c, p.mu, f, {}, kCoulomb).converged());
+    ASSERT_TRUE(solver.solve(p.G, p.c, uniformMu(p.c, p.mu), f, {}, kCoulomb).converged());
     // The exact solution as a guess returns at once.
     const VectorXd solution = f;
-    ConeQpResult r = solver.solve(p.G, p.c, p.mu, f, warm, kCoulomb);
+    ConeQpResult r = solver.solve(p.G, p.c, uniformMu(p.c, p.mu), f, warm, kCoulomb);
     ASSERT_TRUE(r.converged());
     EXPECT_EQ(r.coulombIterations + r.fixedPointIterations, 0);
     EXPECT_LE((f - solution).cwiseAbs().maxCoeff(), 1e-15 * solution.cwiseAbs().maxCoeff());
     // The previous step's solution is a good guess for the next.
     VectorXd fCold = VectorXd::Zero(12);
-    const ConeQpResult cold = solver.solve(next.G, next.c, next.mu, fCold, {}, kCoulomb);
-    r = solver.solve(next.G, next.c, next.mu, f, warm, kCoulomb);
+    const ConeQpResult cold = solver.solve(next.G, next.c, uniformMu(next.c, next.mu), fCold, {}, kCoulomb);
+    r = solver.solve(next.G, next.c, uniformMu(next.c, next.mu), f, warm, kCoulomb);
     ASSERT_TRUE(cold.converged() && r.converged());
     expectOptimal(next, f, kAccuracy, kCoulomb);
     EXPECT_LE((f - fCold).cwiseAbs().maxCoeff(), 1e-8 * fCold.cwiseAbs().maxCoeff());
@@ -502,7 +503,7 @@ TEST(CoulombRobustness, WarmStarts) {
   for (const VectorXd& guess : {VectorXd(VectorXd::Constant(12, 1e6)), VectorXd(VectorXd::Constant(12, -1.0)),
                                 VectorXd(VectorXd::Constant(12, kNaN))}) {
     VectorXd f = guess;
-    const ConeQpResult r = solver.solve(p.G, p.c, p.mu, f, warm, kCoulomb);
+    const ConeQpResult r = solver.solve(p.G, p.c, uniformMu(p.c, p.mu), f, warm, kCoulomb);
     ASSERT_TRUE(r.converged()) << toString(r.status);
     expectOptimal(p, f, kAccuracy, kCoulomb);
   }
@@ -518,35 +519,35 @@ TEST(CoulombRobustness, BadInputsAndLimitsGiveAStatusNeverNaN) {
   VectorXd f = VectorXd::Constant(12, 1.0);
   ConeQpProblem bad = p;
   bad.c[4] = kNaN;
-  EXPECT_EQ(solver.solve(bad.G, bad.c, bad.mu, f, {}, kCoulomb).status, ConeQpStatus::NonFiniteInput);
+  EXPECT_EQ(solver.solve(bad.G, bad.c, uniformMu(bad.c, bad.mu), f, {}, kCoulomb).status, ConeQpStatus::NonFiniteInput);
   EXPECT_EQ(f, VectorXd::Zero(12));
   f.setOnes();
-  EXPECT_EQ(solver.solve(p.G, p.c, p.mu, f, {}, static_cast<FrictionModel>(5)).status,
+  EXPECT_EQ(solver.solve(p.G, p.c, uniformMu(p.c, p.mu), f, {}, static_cast<FrictionModel>(5)).status,
             ConeQpStatus::InvalidInput);
   EXPECT_EQ(f, VectorXd::Zero(12));
   ConeQpOptions negative;
   negative.maxFixedPointIterations = -1;
-  EXPECT_EQ(solver.solve(p.G, p.c, p.mu, f, negative, kCoulomb).status, ConeQpStatus::InvalidInput);
+  EXPECT_EQ(solver.solve(p.G, p.c, uniformMu(p.c, p.mu), f, negative, kCoulomb).status, ConeQpStatus::InvalidInput);
   // No iterations allowed: the best candidate (f = 0) with MaxIterations.
   ConeQpOptions none;
   none.maxCoulombIterations = 0;
   none.maxFixedPointIterations = 0;
-  ConeQpResult r = solver.solve(p.G, p.c, p.mu, f, none, kCoulomb);
+  ConeQpResult r = solver.solve(p.G, p.c, uniformMu(p.c, p.mu), f, none, kCoulomb);
   EXPECT_EQ(r.status, ConeQpStatus::MaxIterations);
   EXPECT_EQ(f, VectorXd::Zero(12));
-  EXPECT_EQ(r.residual, coneQpResidual(p.G, p.c, p.mu, f, kCoulomb).max());
+  EXPECT_EQ(r.residual, coneQpResidual(p.G, p.c, uniformMu(p.c, p.mu), f, kCoulomb).max());
   // The fixed point alone converges here, more slowly than Newton.
   ConeQpOptions fixedPointOnly;
   fixedPointOnly.maxCoulombIterations = 0;
   fixedPointOnly.maxFixedPointIterations = 500;
-  r = solver.solve(p.G, p.c, p.mu, f, fixedPointOnly, kCoulomb);
+  r = solver.solve(p.G, p.c, uniformMu(p.c, p.mu), f, fixedPointOnly, kCoulomb);
   ASSERT_TRUE(r.converged()) << toString(r.status);
   EXPECT_EQ(r.coulombIterations, 0);
   EXPECT_GT(r.fixedPointIterations, 1);
   expectOptimal(p, f, kAccuracy, kCoulomb);
   // Few fixed-point steps: the best iterate, in the cone.
   fixedPointOnly.maxFixedPointIterations = 2;
-  r = solver.solve(p.G, p.c, p.mu, f, fixedPointOnly, kCoulomb);
+  r = solver.solve(p.G, p.c, uniformMu(p.c, p.mu), f, fixedPointOnly, kCoulomb);
   EXPECT_EQ(r.status, ConeQpStatus::MaxIterations);
   EXPECT_EQ(r.fixedPointIterations, 2);
   expectInCone(f, p.mu);
@@ -560,9 +561,9 @@ TEST(CoulombRobustness, BadInputsAndLimitsGiveAStatusNeverNaN) {
     G = eig.eigenvectors() * lambda.asDiagonal() * eig.eigenvectors().transpose();
     const VectorXd c = testing::randomVector(12, 1.0, rng);
     f.setZero();
-    r = solver.solve(G, c, 0.7, f, {}, kCoulomb);
+    r = solver.solve(G, c, uniformMu(c, 0.7), f, {}, kCoulomb);
     expectInCone(f, 0.7);
-    EXPECT_EQ(r.residual, coneQpResidual(G, c, 0.7, f, kCoulomb).max());
+    EXPECT_EQ(r.residual, coneQpResidual(G, c, uniformMu(c, 0.7), f, kCoulomb).max());
     if (r.converged()) {
       EXPECT_LE(r.residual, ConeQpOptions{}.tolerance);
     }
@@ -591,15 +592,16 @@ TEST(CoulombAllocation, SolveResidualClassifyAndJacobiansDoNotAllocate) {
   fixedPointOnly.maxFixedPointIterations = 500;
   std::array<ContactRegimeInfo, 8> regimes;
   std::array<ConeQpResult, 4> results;
+  const VectorXd mu4 = uniformMu(quad.c, quad.mu), mu8 = uniformMu(oct.c, oct.mu);
   testing::AllocationCounter counter;
-  results[0] = solver.solve(quad.G, quad.c, quad.mu, f4, {}, kCoulomb);
-  results[1] = solver.solve(quad.G, quad.c, quad.mu, f4, warm, kCoulomb);
-  results[2] = solver.solve(oct.G, oct.c, oct.mu, f8, {}, kCoulomb);
-  results[3] = solver.solve(quad.G, quad.c, quad.mu, fp, fixedPointOnly, kCoulomb);
-  const double r = coneQpResidual(oct.G, oct.c, oct.mu, f8, kCoulomb).max();
-  classifyContacts(oct.G, oct.c, oct.mu, f8, regimes, 1e-6, kCoulomb);
-  deSaxceVelocities(oct.c, oct.mu, yhat);
-  deSaxceJacobians(oct.c, oct.mu, J);
+  results[0] = solver.solve(quad.G, quad.c, mu4, f4, {}, kCoulomb);
+  results[1] = solver.solve(quad.G, quad.c, mu4, f4, warm, kCoulomb);
+  results[2] = solver.solve(oct.G, oct.c, mu8, f8, {}, kCoulomb);
+  results[3] = solver.solve(quad.G, quad.c, mu4, fp, fixedPointOnly, kCoulomb);
+  const double r = coneQpResidual(oct.G, oct.c, mu8, f8, kCoulomb).max();
+  classifyContacts(oct.G, oct.c, mu8, f8, regimes, 1e-6, kCoulomb);
+  deSaxceVelocities(oct.c, mu8, yhat);
+  deSaxceJacobians(oct.c, mu8, J);
   EXPECT_EQ(counter.count(), 0u);
   for (int k = 0; k < 4; ++k) EXPECT_TRUE(results[k].converged()) << k;
   EXPECT_GT(results[3].fixedPointIterations, 0);

@@ -116,6 +116,7 @@ def test_stepper_data_views_reflect_the_last_step(anymal, standing):
     first = impulses.copy()
     assert impulses.shape == (12,) and np.all(first[2::3] > 0)  # every foot pushes (contact frame: n last)
     assert data.gaps.shape == (4,) and np.all(data.gaps < 0)
+    np.testing.assert_array_equal(data.mu, np.full(4, stepper.options.contact.mu))  # flat ground sets none
     assert data.velocities.shape == (12,) and data.contact_jacobian.shape == (12, anymal.nv)
     np.testing.assert_array_equal(data.applied_torque, np.zeros(anymal.nu))
     np.testing.assert_array_equal(data.saturation_slope, 2.0 * np.ones(anymal.nu))  # eq. (7) at u = 0

@@ -1,7 +1,8 @@
 // The exact step derivatives A = df/dx, B = df/du against central finite differences of the whole
 // step on the state manifold, in every contact regime; each case asserts the regime of every foot
-// (and its distance from the regime boundaries) before comparing. On flat ground and on a curved
-// ground (the dome of tests/support), where the contact frames depend on the contact positions.
+// (and its distance from the regime boundaries) before comparing. On flat ground, on a curved
+// ground (the dome of tests/support), where the contact frames depend on the contact positions,
+// and on a flat ground with a friction patch, where the contacts have different coefficients.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 
 #include "allocation_counter.hpp"
 #include "dome_ground.hpp"
+#include "patch_ground.hpp"
 #include "glissade/contact/flat_ground.hpp"
 #include "glissade/numerics/finite_differences.hpp"
 #include "glissade/problem/initial_guess.hpp"
@@ -59,9 +61,9 @@ void checkDerivatives(const Model& model, const RegimeCase& rc, FrictionModel fr
     if (rc.airborne) {
       EXPECT_GT(data.contacts[i].gap, 0.0) << rc.name;
     }
-    if (rc.expected[i] == ContactRegime::Slide) {  // the sliding law of the model: y_n = mu ||y_t|| or 0
+    if (rc.expected[i] == ContactRegime::Slide) {  // the sliding law of the model: y_n = mu_i ||y_t|| or 0
       const Vec3 y = data.y.segment<3>(3 * i);  // in the contact frame
-      const double normal = friction == FrictionModel::Coulomb ? 0.0 : stepper.options().contact.mu * y.head<2>().norm();
+      const double normal = friction == FrictionModel::Coulomb ? 0.0 : data.mu[i] * y.head<2>().norm();
       EXPECT_NEAR(y[2], normal, 1e-9) << rc.name << " (" << toString(friction) << "): foot " << i;
     }
   }
@@ -316,6 +318,44 @@ TEST(StepDerivatives, QuadrupedWithKneeContacts) {
   const Model feet = testing::shippedRobot("anymal");
   const Eigen::VectorXd q = model.qNominal();
   EXPECT_LT((gravityCompensation(model, q, FlatGround(0.0)) - gravityCompensation(feet, q, FlatGround(0.0))).norm(), 1e-12);
+}
+
+// The quadruped with its front feet (LF, RF; x > 0) on a patch of mu 0.2 and its hind feet on the
+// scenario's 0.7 (tests/support/patch_ground.hpp). Moving forward and down, the front feet slide
+// on their low coefficient while the hind feet stick; on uniform ground the same step sticks
+// everywhere, so the regimes come from the per-contact coefficients. Each coefficient is constant
+// near its foot: the step has no derivative term from it.
+TEST(StepDerivatives, QuadrupedOnAFrictionPatch) {
+  using R = ContactRegime;
+  const Model model = testing::shippedRobot("anymal");
+  ASSERT_EQ(model.contact(0).name, "LF");
+  ASSERT_EQ(model.contact(2).name, "RF");
+  const auto patch = std::make_shared<const testing::PatchGround>(0.0, 0.0, 0.2);
+  RegimeCase c{"anymal with its front feet on ice", "anymal", testing::standingState(model, kPressed),
+               joints(model, 5.0, 0.0), {R::Slide, R::Stick, R::Slide, R::Stick}};
+  c.x[model.nq() + 0] = 0.3;
+  c.x[model.nq() + 2] = -0.2;
+  for (const FrictionModel friction : {FrictionModel::Relaxed, FrictionModel::Coulomb}) {
+    StepperOptions options = preciseOptions(friction);
+    const Stepper flat(model, options);
+    options.contact.ground = patch;
+    const Stepper onPatch(model, options);
+    StepperData data = onPatch.createData();
+    Eigen::VectorXd xNext(onPatch.nx());
+    flat.step(data, c.x, c.u, xNext);
+    for (int i = 0; i < 4; ++i) {
+      EXPECT_EQ(data.mu[i], options.contact.mu);
+      EXPECT_EQ(data.contacts[i].regime.regime, R::Stick) << toString(friction) << " on uniform ground: foot " << i;
+    }
+    onPatch.step(data, c.x, c.u, xNext);
+    for (int i = 0; i < 4; ++i) EXPECT_EQ(data.mu[i], i % 2 == 0 ? 0.2 : options.contact.mu) << "foot " << i;
+    checkDerivatives(model, c, friction, patch);
+    // The coefficients allocate nothing.
+    Eigen::MatrixXd A(onPatch.ndx(), onPatch.ndx()), B(onPatch.ndx(), onPatch.nu());
+    testing::AllocationCounter counter;
+    onPatch.stepDerivatives(data, c.x, c.u, xNext, A, B);
+    EXPECT_EQ(counter.count(), 0u) << toString(friction);
+  }
 }
 
 TEST(StepDerivatives, HopperInEveryRegimeCoulomb) {

@@ -107,13 +107,15 @@ inline bool insideCone(const Eigen::Vector3d& f, double mu) {
 /// The change is O(eps |f|) for f within rounding of K_mu, e.g. any output of projectOntoCone.
 void enforceInsideCone(Eigen::Vector3d& f, double mu);
 
-/// Pi for the product of nc cones: z, p have 3 nc entries, contact i at [3i, 3i + 3). p may alias z.
-void projectOntoConeProduct(const Eigen::Ref<const Eigen::VectorXd>& z, double mu,
-                            Eigen::Ref<Eigen::VectorXd> p);
+/// Pi for the product of the nc cones K_mu_0 x .. x K_mu_(nc-1), each contact with its own
+/// coefficient mu_i = mu[i] (mu has nc entries, each > 0): z, p have 3 nc entries, contact i at
+/// [3i, 3i + 3). p may alias z.
+void projectOntoConeProduct(const Eigen::Ref<const Eigen::VectorXd>& z,
+                            const Eigen::Ref<const Eigen::VectorXd>& mu, Eigen::Ref<Eigen::VectorXd> p);
 
-/// D = dPi/dz for the product of cones: writes the full 3nc x 3nc matrix (block diagonal, zero
-/// off the 3x3 diagonal blocks).
-void coneProductProjectionJacobian(const Eigen::Ref<const Eigen::VectorXd>& z, double mu,
-                                   Eigen::Ref<Eigen::MatrixXd> D);
+/// D = dPi/dz for the product of cones (mu as for projectOntoConeProduct): writes the full
+/// 3nc x 3nc matrix (block diagonal, zero off the 3x3 diagonal blocks).
+void coneProductProjectionJacobian(const Eigen::Ref<const Eigen::VectorXd>& z,
+                                   const Eigen::Ref<const Eigen::VectorXd>& mu, Eigen::Ref<Eigen::MatrixXd> D);
 
 }  // namespace glissade

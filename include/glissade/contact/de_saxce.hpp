@@ -49,13 +49,14 @@ inline Eigen::Matrix3d deSaxceJacobian(const Eigen::Vector3d& y, double mu) {
   return J;
 }
 
-/// y^ for nc contacts: y, out have 3 nc entries, contact i at [3i, 3i + 3). out may alias y.
-void deSaxceVelocities(const Eigen::Ref<const Eigen::VectorXd>& y, double mu,
+/// y^ for nc contacts, contact i with its own coefficient mu[i] (mu has nc entries, each > 0):
+/// y, out have 3 nc entries, contact i at [3i, 3i + 3). out may alias y.
+void deSaxceVelocities(const Eigen::Ref<const Eigen::VectorXd>& y, const Eigen::Ref<const Eigen::VectorXd>& mu,
                        Eigen::Ref<Eigen::VectorXd> out);
 
-/// d y^ / d y for nc contacts: writes the full 3nc x 3nc matrix (block diagonal, zero off the
-/// 3x3 diagonal blocks).
-void deSaxceJacobians(const Eigen::Ref<const Eigen::VectorXd>& y, double mu,
+/// d y^ / d y for nc contacts (mu as for deSaxceVelocities): writes the full 3nc x 3nc matrix
+/// (block diagonal, zero off the 3x3 diagonal blocks).
+void deSaxceJacobians(const Eigen::Ref<const Eigen::VectorXd>& y, const Eigen::Ref<const Eigen::VectorXd>& mu,
                       Eigen::Ref<Eigen::MatrixXd> J);
 
 }  // namespace glissade

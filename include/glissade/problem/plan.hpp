@@ -87,7 +87,9 @@ struct PlanMetrics {
   int loadedFootSteps = 0;               ///< contact-steps not open
   int slidingFootSteps = 0;              ///< of those, in mode Slip
   int longestFlight = 0;                 ///< most consecutive steps with every contact open
-  double maxConeViolation = 0.0;         ///< max (|F_t| - mu F_n)+ [N]
+  /// max (|F_t| - mu_i F_n)+ [N], mu_i the contact's Coulomb coefficient (frictionCoefficient of
+  /// its frame from the plan's ground at the step's midpoint, as the stepper takes it)
+  double maxConeViolation = 0.0;
   double maxPenetration = 0.0;           ///< max (-gap)+ [m]
   double comCopDeviation = 0.0;          ///< integral of |COM_xy - COP_xy| dt over loaded steps [m s]
 };

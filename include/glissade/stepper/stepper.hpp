@@ -8,19 +8,24 @@
 // Contact frames (contact/ground.hpp): at the half step each contact sphere gets from the ground
 // its gap d_i and frame R_i = [t1 t2 n] (world); J_i = R_i^T J_w,i is its translational Jacobian
 // in that frame (J_w,i the world one of contactKinematics), so impulses, velocities and the cone
-// live in the contact frame, the normal on row 3i + 2. On flat ground R_i = I.
+// live in the contact frame, the normal on row 3i + 2. On flat ground R_i = I. The frame also
+// gives the contact's Coulomb coefficient mu_i = frictionCoefficient(frame_i, options mu): the
+// ground's where it sets one (a friction patch), else the scenario's. Every use of the friction
+// coefficient below (the cones K_mu_i, De Saxce's map, the regimes, D and R of the derivatives)
+// is per contact with mu_i. mu_i is piecewise constant in the contact position, so the
+// derivatives have no term from it (at a patch edge the step is discontinuous in q).
 //
 // step (Algorithm 1)
 //   1. half step          q_m = q0 (+) (dt/2) v0
-//   2. at q_m             d_i = contact gap (sphere to ground, < 0 penetrating), J = stacked contact
+//   2. at q_m             d_i = contact gap (sphere to ground, < 0 penetrating), mu_i, J = stacked contact
 //                         Jacobians in the contact frames (3nc x nv), M, h(q_m, v0), G = J M^-1 J^T [1/kg],
 //                         c = J (v0 + dt M^-1 (S^T u_hat - h)) [m/s]   (S^T u_hat: torques on the joints)
 //                         G~ = G + diag over normals of exp(c1 tanh(c2 d_i))/c3        eq. (2)
 //                         c~ = c + d_i/dt on the normal of every penetrating contact   (drift compensation)
-//   3. contact impulses   f = argmin_{f_i in K_mu} 1/2 f^T G~ f + f^T c~   [N s]          eq. (1)
+//   3. contact impulses   f = argmin_{f_i in K_mu_i} 1/2 f^T G~ f + f^T c~   [N s]        eq. (1)
 //                         (friction Relaxed, the paper), or with friction Coulomb the exact Coulomb
 //                         problem on the same G~, c~ (cone_qp.hpp): f_i in K, y^_i in K*, f_i^T y^_i = 0
-//                         with De Saxce's y^_i = y_i + mu ||y_t,i|| e_n (de_saxce.hpp)
+//                         with De Saxce's y^_i = y_i + mu_i ||y_t,i|| e_n (de_saxce.hpp)
 //   4. velocity           v+ = v0 + M^-1 (dt (S^T u_hat - h) + J^T f)
 //   5. positions          q+ = q0 (+) (dt/2) (v0 + v+)                   (trapezoidal rule)
 //   u_hat = saturated u, eq. (7) (input_saturation.hpp), unless saturation is off.
@@ -56,7 +61,7 @@
 //   saturation's derivative, chain them into A (2nv x 2nv, tangent space) and B (2nv x nu).
 //   At a regime boundary D is one element of the generalized Jacobian (cone_projection.hpp).
 //   Coulomb: F2 = f - Pi_K(f - rho y^(y)). Its differential is df - D (df - rho R dy) with
-//   R = dy^/dy (deSaxceJacobian, block diagonal, I + mu e_n y_t^T / ||y_t|| on a sliding contact,
+//   R = dy^/dy (deSaxceJacobian, block diagonal, I + mu_i e_n y_t^T / ||y_t|| on a sliding contact,
 //   I at y_t = 0), D now taken at z = f - rho y^, and dy = G~ df - (J M^-1 dF1/dp - dy/dp) dp as
 //   above, so R multiplies both dy terms and every rho D becomes rho D R:
 //     (I - D + rho D R G~) df = rho D R (J M^-1 dF1/dp - dy/dp|_(v+,f)) dp
@@ -127,6 +132,7 @@ struct StepperData {
   Eigen::VectorXd saturationSlope;   ///< d u_hat / d u (nu; the Jacobian is diagonal); ones without saturation
   Data dynamics;                     ///< kinematics and dynamics at the half step q_m (contactPosition: sphere centres)
   std::vector<ContactFrame> frames;  ///< per contact at q_m: gap, frame R_i, derivatives (ground.hpp)
+  Eigen::VectorXd mu;                ///< nc: mu_i = frictionCoefficient(frames[i], options mu) [-]
   Eigen::MatrixXd contactJacobian;   ///< 3nc x nv: rows 3i..3i+2 = R_i^T J_w,i, contact i in its frame
   Eigen::VectorXd gaps;              ///< nc: d_i at q_m [m]
   Eigen::VectorXd f;                 ///< 3nc: impulses in the contact frames [N s]
