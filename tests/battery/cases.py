@@ -1314,10 +1314,57 @@ def work_failure_cases():
     return c
 
 
+def terrain_cases():
+    """The terrain section (io/terrain_reader.hpp): bad primitives name their key; bad heightfield
+    files name the file and, for text grids, the line."""
+    f = "terrain"
+    c = []
+    floor = {"planes": [{"point": [0, 0, 0], "normal": [0, 0, 1]}]}
+
+    def add(id, terrain, key, files=None, contains=()):
+        text = document(mutated(SCENARIO, "terrain", terrain))
+        c.append(Case(f, id, ["optimize", "{dir}/s.yaml", "--out", "{out}", "--quiet"], dict({"s.yaml": text}, **(files or {})),
+                      contains=(["s.yaml: " + key + ":"] if key else []) + list(contains), prepopulate=True))
+
+    def field(file, **kw):
+        return {"heightfields": [dict({"file": file, "origin": [-1, -1], "size": [2, 2]}, **kw)]}
+
+    add("list", [], "terrain", contains=["a mapping"])
+    add("empty", {}, "terrain", contains=["at least one plane, box or heightfield"])
+    add("unknown", {"stairs": []}, "terrain.stairs")
+    add("planes-mapping", {"planes": {"point": [0, 0, 0]}}, "terrain.planes", contains=["a list"])
+    add("normal-zero", {"planes": [{"point": [0, 0, 0], "normal": [0, 0, 0]}]}, "terrain.planes[0].normal")
+    add("normal-nan", {"planes": [{"point": [0, 0, 0], "normal": [0, Raw(".nan"), 1]}]}, "terrain.planes[0].normal[1]")
+    add("incline-text", {"planes": [{"point": [0, 0, 0], "incline": "steep"}]}, "terrain.planes[0].incline")
+    add("incline-and-normal", {"planes": [{"point": [0, 0, 0], "incline": 5, "normal": [0, 0, 1]}]}, "terrain.planes[0]")
+    add("point-far", {"planes": [{"point": [0, 0, 1e12], "incline": 0}]}, "terrain.planes[0].point[2]")
+    add("box-size-negative", dict(floor, boxes=[{"centre": [0, 0, 0], "size": [1, -1, 1]}]), "terrain.boxes[0].size[1]")
+    add("box-centre-inf", dict(floor, boxes=[{"centre": [Raw(".inf"), 0, 0], "size": [1, 1, 1]}]), "terrain.boxes[0].centre[0]")
+    add("box-yaw-text", dict(floor, boxes=[{"centre": [0, 0, 0], "size": [1, 1, 1], "yaw": "left"}]), "terrain.boxes[0].yaw")
+    add("box-no-size", dict(floor, boxes=[{"centre": [0, 0, 0]}]), "terrain.boxes[0].size")
+    add("patch-mu-zero", dict(floor, patches=[{"min": [0, 0], "max": [1, 1], "mu": 0}]), "terrain.patches[0].mu")
+    add("patch-inverted", dict(floor, patches=[{"min": [1, 0], "max": [0, 1], "mu": 0.1}]), "terrain.patches[0].max")
+    add("field-size-zero", field("h.csv", size=[0, 2]), "terrain.heightfields[0].size[0]", {"h.csv": "0 0\n0 0\n"})
+    add("field-missing-file", field("none.csv"), None, contains=["none.csv", "that exists"])
+    add("field-directory", field("d.csv"), None, {"d.csv": DIRECTORY}, contains=["d.csv"])
+    add("field-ragged", field("h.csv"), None, {"h.csv": "0 0 0\n0 0\n"}, contains=["h.csv: line 2:", "rows of equal length"])
+    add("field-nan", field("h.csv"), None, {"h.csv": "0 0\n0 nan\n"}, contains=["h.csv: line 2:", "finite heights"])
+    add("field-word", field("h.csv"), None, {"h.csv": "0 0\n0 high\n"}, contains=["h.csv: line 2:"])
+    add("field-one-row", field("h.csv"), None, {"h.csv": "0 0 0\n"}, contains=["h.csv", "at least 2 x 2"])
+    add("field-empty", field("h.csv"), None, {"h.csv": ""}, contains=["h.csv", "at least 2 x 2"])
+    add("field-far-heights", field("h.csv"), None, {"h.csv": "0 0\n0 1e9\n"}, contains=["h.csv: row 2, column 2:"])
+    add("field-png-not-png", field("h.png", height_range=[0, 1]), None, {"h.png": "text"}, contains=["h.png", "PNG signature"])
+    add("field-png-no-range", field("h.png"), "terrain.heightfields[0].height_range", {"h.png": "text"})
+    add("field-range-for-text", field("h.csv", height_range=[0, 1]), "terrain.heightfields[0].height_range",
+        {"h.csv": "0 0\n0 0\n"})
+    add("field-base-above", field("h.csv", base=0.5), "terrain.heightfields[0].base", {"h.csv": "0 0\n0 0.1\n"})
+    return c
+
+
 def all_cases():
     out = []
     for family in (scenario_key_cases, cost_cases, mpc_key_cases, absurd_cases, yaml_syntax_cases, robot_key_cases,
                    urdf_cases, flag_cases, override_cases, path_cases, plan_json_cases, report_cases, gains_cases,
-                   work_failure_cases):
+                   work_failure_cases, terrain_cases):
         out.extend(family())
     return out
