@@ -22,7 +22,10 @@
 //   plan      {scenario, robot {name, mass, joints, bodies[{name, parent}], contacts[{name, radius, body}],
 //              effort_limits}, dt, mu, knots, time, q, body_positions, contact_positions, com_positions,
 //              contact_forces, contact_normals, contact_velocities, contact, u,
-//              ground {type, planes[{point, normal}]}}                        (from plan.json)
+//              ground {type, planes[{point, normal}], boxes[{centre, half_extents, yaw}],
+//                      heightfields[{origin, size, rows, cols, heights, base}],
+//                      patches[{min, max, mu}]}}                               (from plan.json;
+//              boxes, heightfields and patches are [] when the plan has none)
 //   summary   null, or {status, converged, iterations, initial_cost, final_cost, wall_time,
 //              mean_iteration_rate, threads (those present), metrics, history {iteration[],
 //              normalized_cost[]}}                                             (from summary.json)
@@ -74,6 +77,12 @@ class Reader {
   double positive(const json& object, const std::string& key) const {
     const json& v = member(object, key, "a positive number");
     if (!v.is_number() || !(v.get<double>() > 0.0)) fail(key, "a positive number");
+    return v.get<double>();
+  }
+
+  double number(const json& object, const std::string& key) const {
+    const json& v = member(object, key, "a number");
+    if (!v.is_number()) fail(key, "a number");
     return v.get<double>();
   }
 
@@ -176,6 +185,51 @@ json pageTrajectory(const Reader& r, const json& j, const RobotSize& size) {
   return out;
 }
 
+/// The plan's ground: its type and every primitive and friction patch (the lists after planes are
+/// absent in plans from before terrain, and read as empty).
+json pageGround(const Reader& r, const json& j) {
+  const json& ground = r.member(j, "ground", "the ground {type, planes, boxes, heightfields, patches}");
+  json out;
+  out["type"] = r.string(ground, "ground.type");
+  // Element i of the list `name` (an array; absent: empty unless required) read by `read`.
+  const auto list = [&](const std::string& name, const std::string& expected, bool required,
+                        const std::function<json(const json&, const std::string&)>& read) {
+    const std::string key = "ground." + name;
+    out[name] = json::array();
+    if (!required && !ground.contains(name)) return;
+    const json& items = r.member(ground, key, "an array of " + expected);
+    if (!items.is_array()) r.fail(key, "an array of " + expected);
+    for (std::size_t i = 0; i < items.size(); ++i) out[name].push_back(read(items[i], indexKey(key, i)));
+  };
+  const auto positive = [](const json& x) { return x.is_number() && x.get<double>() > 0.0; };
+  list("planes", "planes", true, [&](const json& p, const std::string& key) {
+    return json{{"point", r.numbers(p, key + ".point", {3})}, {"normal", r.numbers(p, key + ".normal", {3})}};
+  });
+  list("boxes", "boxes", false, [&](const json& b, const std::string& key) {
+    return json{{"centre", r.numbers(b, key + ".centre", {3})},
+                {"half_extents", r.array(b, key + ".half_extents", {3}, positive, "positive numbers")},
+                {"yaw", r.number(b, key + ".yaw")}};
+  });
+  list("heightfields", "heightfields", false, [&](const json& f, const std::string& key) {
+    const long rows = r.integer(f, key + ".rows", 2, 100'000), cols = r.integer(f, key + ".cols", 2, 100'000);
+    const json& heights = r.numbers(f, key + ".heights", {static_cast<std::size_t>(rows * cols)});
+    const double base = r.number(f, key + ".base");
+    if (!std::all_of(heights.begin(), heights.end(), [&](const json& h) { return h.get<double>() > base; }))
+      r.fail(key + ".base", "a number below every height");
+    return json{{"origin", r.numbers(f, key + ".origin", {2})},
+                {"size", r.array(f, key + ".size", {2}, positive, "positive numbers")},
+                {"rows", rows}, {"cols", cols}, {"heights", heights}, {"base", base}};
+  });
+  list("patches", "friction patches", false, [&](const json& p, const std::string& key) {
+    const json& min = r.numbers(p, key + ".min", {2});
+    const json& max = r.numbers(p, key + ".max", {2});
+    if (max[0].get<double>() < min[0].get<double>() || max[1].get<double>() < min[1].get<double>())
+      r.fail(key + ".max", "2 numbers >= min");
+    return json{{"min", min}, {"max", max}, {"mu", r.positive(p, key + ".mu")}};
+  });
+  return out;
+}
+
 json pagePlan(const std::string& file, const json& j, RobotSize& size) {
   const Reader r(file);
   if (!j.is_object()) r.fail("", "a glissade plan (a JSON object)");
@@ -191,16 +245,7 @@ json pagePlan(const std::string& file, const json& j, RobotSize& size) {
   out["contact"] = r.array(j, "contact", {N, size.contacts},
                            [](const json& x) { return x == "open" || x == "stick" || x == "slip"; }, "of \"open\", \"stick\" or \"slip\"");
   out["u"] = r.numbers(j, "u", {N, size.joints});
-  const json& ground = r.member(j, "ground", "the ground {type, planes}");
-  const json& planes = r.member(ground, "ground.planes", "an array of planes");
-  if (!planes.is_array()) r.fail("ground.planes", "an array of planes");
-  out["ground"]["type"] = r.string(ground, "ground.type");
-  out["ground"]["planes"] = json::array();
-  for (std::size_t i = 0; i < planes.size(); ++i) {
-    const std::string key = indexKey("ground.planes", i);
-    out["ground"]["planes"].push_back({{"point", r.numbers(planes[i], key + ".point", {3})},
-                                       {"normal", r.numbers(planes[i], key + ".normal", {3})}});
-  }
+  out["ground"] = pageGround(r, j);
   return out;
 }
 

@@ -38,8 +38,7 @@ MujocoPlant::MujocoPlant(const Model& model, const ContactOptions& contact, doub
     : model_(model),
       controlPeriod_(controlPeriod),
       substeps_(settings.substeps),
-      mujoco_(MujocoModel::fromXml(toMjcf(model, plantMjcfOptions(contact, controlPeriod, settings)),
-                                   model.name() + "_plant.xml")),
+      mujoco_(compileMjcf(model, plantMjcfOptions(contact, controlPeriod, settings), model.name() + "_plant.xml")),
       x_(model.nq() + model.nv()),
       contactForces_(Matrix3X::Zero(3, model.ncontacts())) {
   for (const ContactPoint& point : model.contacts()) {

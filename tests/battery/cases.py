@@ -1169,7 +1169,26 @@ def plan_json_cases():
                             ("deep-nesting", lambda p: "[" * 100000, ""),
                             ("contact-forces-null", lambda p: p["contact_forces"].__setitem__(0, [[None, 0, 0]]), "contact_forces[0]["),
                             ("robot-joints-missing", lambda p: p["robot"].pop("joints"), "robot.joints"),
-                            ("time-text", lambda p: p.update(time="now"), "time")]:
+                            ("time-text", lambda p: p.update(time="now"), "time"),
+                            ("ground-box-half-extent-negative", lambda p: p["ground"].update(
+                                boxes=[{"centre": [0, 0, 0], "half_extents": [0.1, -1, 0.1], "yaw": 0}]),
+                             "ground.boxes[0].half_extents[1]"),
+                            ("ground-box-yaw-missing", lambda p: p["ground"].update(
+                                boxes=[{"centre": [0, 0, 0], "half_extents": [0.1, 0.1, 0.1]}]), "ground.boxes[0].yaw"),
+                            ("ground-heightfield-heights-short", lambda p: p["ground"].update(heightfields=[
+                                {"origin": [0, 0], "size": [1, 1], "rows": 2, "cols": 2, "heights": [0, 0, 0], "base": -1}]),
+                             "ground.heightfields[0].heights"),
+                            ("ground-heightfield-base-above", lambda p: p["ground"].update(heightfields=[
+                                {"origin": [0, 0], "size": [1, 1], "rows": 2, "cols": 2, "heights": [0, 0, 0, 0], "base": 1}]),
+                             "ground.heightfields[0].base"),
+                            ("ground-heightfield-rows-one", lambda p: p["ground"].update(heightfields=[
+                                {"origin": [0, 0], "size": [1, 1], "rows": 1, "cols": 2, "heights": [0, 0], "base": -1}]),
+                             "ground.heightfields[0].rows"),
+                            ("ground-patches-scalar", lambda p: p["ground"].update(patches=5), "ground.patches"),
+                            ("ground-patch-mu-text", lambda p: p["ground"].update(
+                                patches=[{"min": [0, 0], "max": [1, 1], "mu": "icy"}]), "ground.patches[0].mu"),
+                            ("ground-patch-max-below-min", lambda p: p["ground"].update(
+                                patches=[{"min": [0, 0], "max": [1, -1], "mu": 0.5}]), "ground.patches[0].max")]:
         c.append(report_case(f, "report-plan-" + id, {"plan.json": plan_edit(change)},
                              ["plan.json" + (": " + key + ("" if key.endswith("[") else ":") if key else "")]))
     return c

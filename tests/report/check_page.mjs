@@ -15,6 +15,7 @@
 //   contactModes      hook contactModes(contact) per contact point name
 //   slipSpeeds        hook plotData('slip-speed')
 //   modeColors        hook modeColors()
+//   ground            hook drawnGround(): the boxes, heightfields and friction patches drawn, the legend
 import { mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { tmpdir } from 'node:os';
@@ -117,6 +118,7 @@ try {
   result.contactModes = Object.fromEntries(await Promise.all(contacts.map(async (f) => [f, await hook('contactModes', f)])));
   result.slipSpeeds = await hook('plotData', 'slip-speed');
   result.modeColors = await hook('modeColors');
+  result.ground = await hook('drawnGround');
 
   result.plots = await hook('plots');
   for (const plot of result.plots)

@@ -1,11 +1,13 @@
 // The report page in real headless Chromium (Debian's chromium, driven by check_page.mjs with
 // playwright-core): the 3D view draws, every plot has data, the time slider moves the drawn robot,
-// the page logs no error and loads nothing, and slipping feet are drawn slipping exactly at the
-// steps where the plan says they slip. Skipped, with a message, where Chromium is not installed.
+// the page logs no error and loads nothing, slipping feet are drawn slipping exactly at the steps
+// where the plan says they slip, and the terrain (boxes, heightfields, friction patches) is drawn.
+// Skipped, with a message, where Chromium is not installed.
 #include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <set>
@@ -237,6 +239,61 @@ TEST_F(ReportPage, ShowsSlippingFeetSlippingWhenTheySlip) {
       }
     }
   }
+}
+
+// The terrain is drawn: a yawed box, a heightfield as a mesh of its samples and friction patches
+// in the colour of their mu, named by the legend. The plan is a short_step plan whose ground gets
+// these primitives added (the page draws the ground as given; the motion need not touch it).
+TEST_F(ReportPage, DrawsTheTerrainBoxesHeightfieldAndFrictionPatches) {
+  const fs::path dir = optimize("short_step", {"--no-report"});
+  json plan = readJsonFile(dir / "plan.json");
+  json& ground = plan.at("ground");
+  ground["type"] = "terrain";
+  ground["boxes"] = json::array({{{"centre", {0.6, 0.3, 0.05}}, {"half_extents", {0.2, 0.1, 0.05}}, {"yaw", 0.4}}});
+  json heights = json::array();
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 5; ++c) heights.push_back(0.02 * r + 0.01 * (c % 2));
+  ground["heightfields"] = json::array({{{"origin", {-0.8, -0.6}}, {"size", {0.4, 0.3}}, {"rows", 4}, {"cols", 5},
+                                          {"heights", heights}, {"base", -0.2}}});
+  ground["patches"] = json::array({{{"min", {-0.3, -0.4}}, {"max", {0.1, -0.2}}, {"mu", 0.2}},
+                                   {{"min", {0.2, -0.4}}, {"max", {0.4, -0.1}}, {"mu", 1.1}}});
+  std::ofstream(dir / "plan.json") << plan.dump();
+  const json r = measure(dir);
+  ASSERT_TRUE(r.contains("ground")) << r.dump();
+  const json& drawn = r.at("ground");
+
+  ASSERT_EQ(drawn.at("boxes").size(), 1u) << drawn.dump();
+  expectNear3(drawn.at("boxes")[0].at("centre"), json{0.6, 0.3, 0.05}, "box centre");
+  expectNear3(drawn.at("boxes")[0].at("size"), json{0.4, 0.2, 0.1}, "box size");
+  EXPECT_NEAR(drawn.at("boxes")[0].at("yaw").get<double>(), 0.4, 1e-6);
+
+  ASSERT_EQ(drawn.at("heightfields").size(), 1u) << drawn.dump();
+  const json& field = drawn.at("heightfields")[0];
+  EXPECT_EQ(field.at("vertices"), 20);
+  EXPECT_EQ(field.at("triangles"), 2 * 3 * 4);
+  EXPECT_NEAR(field.at("zRange")[0].get<double>(), 0.0, 1e-6);
+  EXPECT_NEAR(field.at("zRange")[1].get<double>(), 0.07, 1e-6);
+
+  ASSERT_EQ(drawn.at("patches").size(), 2u) << drawn.dump();
+  std::set<std::string> colours;
+  for (int i = 0; i < 2; ++i) {
+    const json& patch = drawn.at("patches")[i];
+    const json& given = ground.at("patches")[i];
+    for (int k = 0; k < 2; ++k) {
+      const double min = given.at("min")[k].get<double>(), max = given.at("max")[k].get<double>();
+      EXPECT_NEAR(patch.at("centre")[k].get<double>(), (min + max) / 2, 1e-6) << "patch " << i;
+      EXPECT_NEAR(patch.at("size")[k].get<double>(), max - min, 1e-6) << "patch " << i;
+    }
+    EXPECT_EQ(patch.at("mu"), given.at("mu")) << "patch " << i;
+    colours.insert(patch.at("color").get<std::string>());
+  }
+  EXPECT_EQ(colours.size(), 2u) << "patches of different mu in one colour";
+  // The legend: the scenario's mu, then each patch's.
+  const json& legend = drawn.at("legend");
+  ASSERT_EQ(legend.size(), 3u) << legend.dump();
+  EXPECT_NE(legend[0].get<std::string>().find("scenario"), std::string::npos) << legend.dump();
+  EXPECT_EQ(legend[1], "mu = 0.2");
+  EXPECT_EQ(legend[2], "mu = 1.1");
 }
 
 }  // namespace

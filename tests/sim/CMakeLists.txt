@@ -1,5 +1,8 @@
 glissade_add_test(NAME test_sim_mjcf SOURCES test_mjcf.cpp test_mujoco_state.cpp
   LIBS glissade_sim glissade_dynamics_fixture mujoco::mujoco)
+# MuJoCo's collision detection on the generated ground against Terrain::query (slopes, boxes,
+# heightfields, friction patches).
+glissade_add_test(NAME test_sim_mujoco_terrain SOURCES test_mujoco_terrain.cpp LIBS glissade_sim mujoco::mujoco)
 glissade_add_test(NAME test_sim_check_model SOURCES test_check_model.cpp
   LIBS glissade_sim glissade_dynamics_fixture nlohmann_json::nlohmann_json)
 

@@ -184,6 +184,127 @@ TEST(Mjcf, WritesEveryGroundPlane) {
   }
 }
 
+// Boxes become box geoms (half extents, yaw about z) and heightfields hfield geoms whose samples,
+// written by compileMjcf, reproduce the heights: row r at y = origin.y + r sizeY / (rows - 1).
+TEST(Mjcf, WritesBoxesAndHeightfields) {
+  const Model model = handMadeModel({{"foot", 1, Vec3(0.0, 0.0, -0.2), 0.03}});
+  MjcfOptions options;
+  options.ground.boxes = {{Vec3(1.0, 2.0, 0.1), Vec3(0.3, 0.2, 0.1), 0.4}};
+  GroundHeightfield field;
+  field.origin = Eigen::Vector2d(-1.0, 0.5);
+  field.sizeX = 2.0;
+  field.sizeY = 1.0;
+  field.rows = 2;
+  field.cols = 3;
+  field.heights = {0.0, 0.1, 0.2, 0.3, 0.4, 0.6};
+  field.base = -0.5;
+  options.ground.heightfields = {field};
+  MujocoModel mujoco = compileMjcf(model, options);
+  const mjModel* m = mujoco.model();
+  mj_forward(m, mujoco.data());
+  const int box = mj_name2id(m, mjOBJ_GEOM, "ground");
+  ASSERT_GE(box, 0);
+  EXPECT_EQ(m->geom_type[box], mjGEOM_BOX);
+  EXPECT_EQ(vec3(m->geom_size + 3 * box), Vec3(0.3, 0.2, 0.1));
+  EXPECT_EQ(vec3(m->geom_pos + 3 * box), Vec3(1.0, 2.0, 0.1));
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(mujoco.data()->geom_xmat + 9 * box);
+  EXPECT_LT((R - Eigen::AngleAxisd(0.4, Vec3::UnitZ()).toRotationMatrix()).norm(), 1e-15);
+  EXPECT_EQ(m->geom_friction[3 * box], options.friction);
+  EXPECT_EQ(m->geom_priority[box], 0);
+
+  const int hf = mj_name2id(m, mjOBJ_GEOM, "ground_1");
+  ASSERT_GE(hf, 0);
+  ASSERT_EQ(m->nhfield, 1);
+  EXPECT_EQ(m->geom_type[hf], mjGEOM_HFIELD);
+  EXPECT_EQ(m->geom_dataid[hf], 0);
+  EXPECT_EQ(m->hfield_nrow[0], 2);
+  EXPECT_EQ(m->hfield_ncol[0], 3);
+  EXPECT_EQ(vec3(m->geom_pos + 3 * hf), Vec3(0.0, 1.0, 0.0));
+  const double* size = m->hfield_size;  // radius x, radius y, elevation, base depth
+  EXPECT_EQ(size[0], 1.0);
+  EXPECT_EQ(size[1], 0.5);
+  EXPECT_EQ(size[2], 0.6);
+  EXPECT_EQ(size[3], 0.5);
+  for (int i = 0; i < 6; ++i)  // height = pos z + sample * elevation, to float precision
+    EXPECT_NEAR(m->geom_pos[3 * hf + 2] + m->hfield_data[i] * size[2], field.heights[i], 1e-7) << i;
+  // The document alone has flat hfields (MuJoCo 2.2.2's MJCF cannot carry the data).
+  EXPECT_EQ(MujocoModel::fromXml(toMjcf(model, options)).model()->hfield_data[5], 0.0f);
+}
+
+// With friction patches, a horizontal plane becomes box tiles cut along the patch boundaries (its
+// top face in the plane, reaching kGroundTileReach beyond the patches), a box overlapping a patch
+// is cut the same way, each piece carrying the mu at its centre and priority 1 where that differs
+// from the feet's.
+TEST(Mjcf, CutsPlanesAndBoxesAlongFrictionPatches) {
+  const Model model = handMadeModel({{"foot", 1, Vec3(0.0, 0.0, -0.2), 0.03}});
+  MjcfOptions options;
+  options.friction = 0.8;
+  options.ground.planes = {{Vec3(0.0, 0.0, 0.1), Vec3::UnitZ()}};
+  options.ground.boxes = {{Vec3(5.0, 0.0, 0.3), Vec3(1.0, 1.0, 0.2), 0.0},   // crossed by the patch's x = 5 boundary
+                          {Vec3(-5.0, 0.0, 0.3), Vec3(0.5, 0.5, 0.2), 0.7}};  // away from the patch: whole, yawed
+  options.ground.patches = {{Eigen::Vector2d(0.0, -2.0), Eigen::Vector2d(5.0, 2.0), 0.2}};
+  MujocoModel mujoco = compileMjcf(model, options);
+  const mjModel* m = mujoco.model();
+  // Plane: 3 x 3 tiles; box 1: 2 pieces; box 2: 1; the foot.
+  ASSERT_EQ(m->ngeom, 9 + 2 + 1 + 1);
+  double area = 0.0;
+  for (int i = 0; i < 9; ++i) {
+    const int g = mj_name2id(m, mjOBJ_GEOM, i == 0 ? "ground" : ("ground_" + std::to_string(i)).c_str());
+    ASSERT_GE(g, 0);
+    EXPECT_EQ(m->geom_type[g], mjGEOM_BOX);
+    const Vec3 centre = vec3(m->geom_pos + 3 * g), half = vec3(m->geom_size + 3 * g);
+    EXPECT_NEAR(centre.z() + half.z(), 0.1, 1e-14);
+    EXPECT_EQ(2 * half.z(), kGroundTileReach);
+    area += 4 * half.x() * half.y();
+    const bool inside = centre.x() > 0.0 && centre.x() < 5.0 && std::abs(centre.y()) < 2.0;
+    EXPECT_EQ(m->geom_friction[3 * g], inside ? 0.2 : 0.8) << i;
+    EXPECT_EQ(m->geom_priority[g], inside ? 1 : 0) << i;
+  }
+  EXPECT_NEAR(area, (5.0 + 2 * kGroundTileReach) * (4.0 + 2 * kGroundTileReach), 1e-9);
+  const int left = mj_name2id(m, mjOBJ_GEOM, "ground_9"), right = mj_name2id(m, mjOBJ_GEOM, "ground_10");
+  EXPECT_LT((vec3(m->geom_pos + 3 * left) - Vec3(4.5, 0.0, 0.3)).norm(), 1e-15);
+  EXPECT_LT((vec3(m->geom_size + 3 * left) - Vec3(0.5, 1.0, 0.2)).norm(), 1e-15);
+  EXPECT_EQ(m->geom_friction[3 * left], 0.2);
+  EXPECT_LT((vec3(m->geom_pos + 3 * right) - Vec3(5.5, 0.0, 0.3)).norm(), 1e-15);
+  EXPECT_EQ(m->geom_friction[3 * right], 0.8);
+  const int whole = mj_name2id(m, mjOBJ_GEOM, "ground_11");
+  EXPECT_EQ(vec3(m->geom_size + 3 * whole), Vec3(0.5, 0.5, 0.2));
+  EXPECT_EQ(m->geom_friction[3 * whole], 0.8);
+  EXPECT_EQ(m->geom_priority[whole], 0);
+}
+
+// What MuJoCo's per-geom friction cannot represent is rejected, naming the primitive.
+TEST(Mjcf, RejectsPatchesOnWhatCannotBeCut) {
+  const Model model = handMadeModel({});
+  const auto rejects = [&](const GroundGeometry& ground, const std::string& what) {
+    MjcfOptions options;
+    options.ground = ground;
+    try {
+      toMjcf(model, options);
+      ADD_FAILURE() << "expected std::invalid_argument naming " << what;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  const FrictionPatch patch{Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(1.0, 1.0), 0.3};
+  GroundGeometry slope;
+  slope.planes = {{Vec3::Zero(), Vec3(std::sin(0.1), 0.0, std::cos(0.1))}};
+  slope.patches = {patch};
+  rejects(slope, "ground.planes[0] is not horizontal");
+  GroundGeometry yawed;
+  yawed.boxes = {{Vec3(1.0, 1.0, 0.0), Vec3::Constant(0.2), 0.3}};
+  yawed.patches = {patch};
+  rejects(yawed, "ground.boxes[0] is yawed and overlaps a friction patch");
+  GroundGeometry field;
+  field.heightfields = {GroundHeightfield{Eigen::Vector2d(0.5, 0.5), 1.0, 1.0, 2, 2, {0.0, 0.0, 0.0, 0.1}, -1.0}};
+  field.patches = {patch};
+  rejects(field, "ground.heightfields[0] overlaps a friction patch");
+  field.heightfields[0].origin = Eigen::Vector2d(1.0, 0.0);  // beside the patch (they share an edge): accepted
+  MjcfOptions options;
+  options.ground = field;
+  EXPECT_NO_THROW(toMjcf(model, options));
+}
+
 TEST(Mjcf, FeetTouchTheGroundButNotEachOther) {
   // Two coincident feet on sibling links, both 1 cm into the ground: two contacts, each with the
   // ground (MuJoCo never collides geoms of one body, nor of a parent and child, so siblings).
@@ -227,6 +348,13 @@ TEST(Mjcf, RejectsOutOfRangeOptions) {
   rejects([](MjcfOptions& o) { o.friction = -0.1; });
   rejects([](MjcfOptions& o) { o.ground.planes = {{Vec3(0.0, 0.0, std::nan("")), Vec3::UnitZ()}}; });
   rejects([](MjcfOptions& o) { o.ground.planes = {{Vec3::Zero(), Vec3(0.0, 0.0, 2.0)}}; });
+  rejects([](MjcfOptions& o) { o.ground.boxes = {{Vec3::Zero(), Vec3(0.1, 0.0, 0.1), 0.0}}; });
+  rejects([](MjcfOptions& o) { o.ground.heightfields = {GroundHeightfield{Eigen::Vector2d::Zero(), 1.0, 1.0, 2, 2, {0.0, 0.0, 0.0}, -1.0}}; });
+  rejects([](MjcfOptions& o) { o.ground.heightfields = {GroundHeightfield{Eigen::Vector2d::Zero(), 1.0, 1.0, 2, 2, {0.0, 0.0, 0.0, 0.0}, 0.0}}; });
+  rejects([](MjcfOptions& o) {
+    o.ground.planes = {{Vec3::Zero(), Vec3::UnitZ()}};
+    o.ground.patches = {{Eigen::Vector2d(1.0, 0.0), Eigen::Vector2d(0.0, 1.0), 0.5}};
+  });
   rejects([](MjcfOptions& o) { o.contact.timeConstant = 0.0; });
   rejects([](MjcfOptions& o) { o.contact.impedanceMax = 1.0; });
   rejects([](MjcfOptions& o) { o.contact.impedancePower = 0.5; });

@@ -1,9 +1,10 @@
 #pragma once
 // The tracking plant: MuJoCo simulating a glissade Model on the planner's ground (sim/plant.hpp).
 //
-// The MuJoCo model is toMjcf(model) (sim/mjcf.hpp: the same inertias, contact spheres, elliptic
-// cones) with the ground's geometry and the contact settings below, which approach hard contact; the
-// choices and their measured effect are in docs/tracking.md. MuJoCo's timestep is
+// The MuJoCo model is compileMjcf(model) (sim/mjcf.hpp: the same inertias, contact spheres, elliptic
+// cones) with the ground's geometry (every plane, box and heightfield; the friction mu of `contact`
+// and, inside the ground's friction patches, the patch's) and the contact settings below, which
+// approach hard contact; the choices and their measured effect are in docs/tracking.md. MuJoCo's timestep is
 // controlPeriod / substeps: one advance() holds the torques for `substeps` mj_step calls.
 //
 // Contact forces: the force of every contact between a contact sphere and the ground (mj_contactForce,
@@ -32,8 +33,9 @@ struct MujocoPlantSettings {
   int noslipIterations = 0;       ///< >= 0; 0: off
 };
 
-/// The MJCF options of the plant: `settings` plus the friction mu and the ground of `contact` and
-/// timestep controlPeriod / substeps. Throws std::invalid_argument for out-of-range values.
+/// The MJCF options of the plant: `settings` plus the friction mu and the ground geometry of
+/// `contact` (its primitives and friction patches) and timestep controlPeriod / substeps. Throws
+/// std::invalid_argument for out-of-range values.
 MjcfOptions plantMjcfOptions(const ContactOptions& contact, double controlPeriod, const MujocoPlantSettings& settings);
 
 class MujocoPlant final : public Plant {

@@ -77,6 +77,30 @@ export function groundGap(ground, centre, radius) {
   return Math.min(...distances) - radius;
 }
 
+/// Height of the highest ground surface at (x, y) [m]: of the planes that are not vertical, the
+/// tops of the boxes covering (x, y) and the heightfields covering it (bilinear between samples);
+/// 0 when there is none.
+export function surfaceHeight(ground, x, y) {
+  const heights = [];
+  for (const p of ground.planes) {
+    if (Math.abs(p.normal[2]) > 1e-6) heights.push(p.point[2] - (p.normal[0] * (x - p.point[0]) + p.normal[1] * (y - p.point[1])) / p.normal[2]);
+  }
+  for (const b of ground.boxes) {
+    const dx = x - b.centre[0], dy = y - b.centre[1];
+    const u = Math.cos(b.yaw) * dx + Math.sin(b.yaw) * dy, v = -Math.sin(b.yaw) * dx + Math.cos(b.yaw) * dy;
+    if (Math.abs(u) <= b.half_extents[0] && Math.abs(v) <= b.half_extents[1]) heights.push(b.centre[2] + b.half_extents[2]);
+  }
+  for (const f of ground.heightfields) {
+    const s = ((x - f.origin[0]) / f.size[0]) * (f.cols - 1), t = ((y - f.origin[1]) / f.size[1]) * (f.rows - 1);
+    if (s < 0 || t < 0 || s > f.cols - 1 || t > f.rows - 1) continue;
+    const c = Math.min(Math.floor(s), f.cols - 2), r = Math.min(Math.floor(t), f.rows - 2);
+    const h = (i, j) => f.heights[i * f.cols + j];
+    const a = s - c, b = t - r;
+    heights.push((1 - b) * ((1 - a) * h(r, c) + a * h(r, c + 1)) + b * ((1 - a) * h(r + 1, c) + a * h(r + 1, c + 1)));
+  }
+  return heights.length > 0 ? Math.max(...heights) : 0;
+}
+
 /// Height of the lowest point of a contact sphere above the ground per state [m].
 export function contactHeights(plan, contact) {
   const radius = plan.robot.contacts[contact].radius;

@@ -291,6 +291,8 @@ function main() {
     drawnContact: (c) => ({ step: derive.stepAtState(planState(shown)), ...viewer.drawnContact(contact(c)) }),
     /// World positions of the drawn base and contact spheres of the robot and of each ghost.
     drawnPose: () => viewer.drawnPose(),
+    /// The terrain drawn: {boxes, heightfields, patches, legend} (Viewer.drawnGround).
+    drawnGround: () => viewer.drawnGround(),
     modeColors: () => ({ ...MODE_COLORS }),
     /// Every plot: {id, title, series: [{label, points, reference}]}.
     plots: () => plots.map((p) => p.summary()),

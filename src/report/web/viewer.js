@@ -1,11 +1,13 @@
 // The 3D view: the planned robot, ghosts of executed trajectories, contact forces coloured by
 // contact mode, friction cones at loaded contacts (along the ground normal), centre of mass and
-// centre of pressure, a grid on every ground plane.
+// centre of pressure, the ground: a grid on every plane, its boxes, its heightfields as meshes and
+// its friction patches coloured by mu (with a legend).
 // World frame as in the plan: z up, metres. Renders on demand (after a change), not continuously.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 
 import * as derive from './derive.js';
+import { format } from './format.js';
 
 export const MODE_COLORS = { open: '#9a9a9a', stick: '#2e9d4f', slip: '#e4572e' };
 const PLAN_COLORS = { base: '#5b6778', link: '#8c97a6', contact: '#37404d' };
@@ -20,6 +22,35 @@ function vector(p) {
 
 function baseQuaternion(q) {
   return new THREE.Quaternion(q[3], q[4], q[5], q[6]);  // x y z w (model/state.hpp)
+}
+
+/// Colour of a Coulomb coefficient: blue (slippery, mu <= 0.1) through green to orange (mu >= 1.2).
+export function frictionColor(mu) {
+  const s = Math.min(Math.max((mu - 0.1) / 1.1, 0), 1);
+  return new THREE.Color().setHSL(0.6 - 0.52 * s, 0.7, 0.5);
+}
+
+/// The mesh of a heightfield (plan.json layout): one vertex per sample, two triangles per cell.
+function heightfieldGeometry(field) {
+  const { rows, cols, heights } = field;
+  const positions = [];
+  for (let r = 0; r < rows; ++r) {
+    for (let c = 0; c < cols; ++c) {
+      positions.push(field.origin[0] + (c * field.size[0]) / (cols - 1), field.origin[1] + (r * field.size[1]) / (rows - 1), heights[r * cols + c]);
+    }
+  }
+  const index = [];
+  for (let r = 0; r + 1 < rows; ++r) {
+    for (let c = 0; c + 1 < cols; ++c) {
+      const a = r * cols + c;
+      index.push(a, a + 1, a + cols + 1, a, a + cols + 1, a + cols);
+    }
+  }
+  const geometry = new THREE.BufferGeometry();
+  geometry.setAttribute('position', new THREE.Float32BufferAttribute(positions, 3));
+  geometry.setIndex(index);
+  geometry.computeVertexNormals();
+  return geometry;
 }
 
 /// Sizes of the drawing derived from the robot at its first state: the leg length sets the link
@@ -180,6 +211,7 @@ export class Viewer {
     sun.position.set(2, -3, 5);
     this.scene.add(sun);
     this.addGround(dims);
+    this.addTerrain(container);
 
     this.robot = new RobotFigure(this.scene, plan.robot, dims, PLAN_COLORS, 1);
     this.ghosts = executed.map((trajectory, i) => {
@@ -245,6 +277,57 @@ export class Viewer {
     }
   }
 
+  /// The ground's boxes, heightfields and friction patches (each patch a rectangle on the surface
+  /// below its centre, coloured by its mu; a legend names the mu of each colour).
+  addTerrain(container) {
+    const { boxes, heightfields, patches } = this.plan.ground;
+    const solid = new THREE.MeshStandardMaterial({ color: '#b7bfcb', roughness: 0.9 });
+    const edges = new THREE.LineBasicMaterial({ color: '#6d7684' });
+    this.terrain = { boxes: [], heightfields: [], patches: [] };
+    for (const box of boxes) {
+      const h = box.half_extents;
+      const geometry = new THREE.BoxGeometry(2 * h[0], 2 * h[1], 2 * h[2]);
+      const mesh = new THREE.Mesh(geometry, solid);
+      mesh.add(new THREE.LineSegments(new THREE.EdgesGeometry(geometry), edges));
+      mesh.position.copy(vector(box.centre));
+      mesh.rotation.z = box.yaw;
+      this.scene.add(mesh);
+      this.terrain.boxes.push(mesh);
+    }
+    for (const field of heightfields) {
+      const mesh = new THREE.Mesh(heightfieldGeometry(field),
+        new THREE.MeshStandardMaterial({ color: '#c2b59b', roughness: 1, flatShading: true, side: THREE.DoubleSide }));
+      this.scene.add(mesh);
+      this.terrain.heightfields.push(mesh);
+    }
+    for (const patch of patches) {
+      const size = [patch.max[0] - patch.min[0], patch.max[1] - patch.min[1]];
+      const centre = [(patch.min[0] + patch.max[0]) / 2, (patch.min[1] + patch.max[1]) / 2];
+      const mesh = new THREE.Mesh(new THREE.PlaneGeometry(size[0], size[1]),
+        new THREE.MeshBasicMaterial({ color: frictionColor(patch.mu), transparent: true, opacity: 0.6, depthWrite: false, side: THREE.DoubleSide }));
+      mesh.position.set(centre[0], centre[1], derive.surfaceHeight(this.plan.ground, centre[0], centre[1]) + 2e-3);
+      mesh.renderOrder = 1;
+      mesh.userData.mu = patch.mu;
+      this.scene.add(mesh);
+      this.terrain.patches.push(mesh);
+    }
+    this.legend = null;
+    if (patches.length === 0) return;
+    this.legend = document.createElement('div');
+    this.legend.className = 'friction-legend';
+    const entry = (mu, label) => {
+      const row = document.createElement('div');
+      const swatch = document.createElement('span');
+      swatch.className = 'swatch';
+      swatch.style.background = `#${frictionColor(mu).getHexString()}`;
+      row.append(swatch, label);
+      this.legend.append(row);
+    };
+    entry(this.plan.mu, `mu = ${format(this.plan.mu)} (scenario)`);
+    for (const mu of [...new Set(patches.map((p) => p.mu))].sort((a, b) => a - b)) entry(mu, `mu = ${format(mu)}`);
+    container.append(this.legend);
+  }
+
   resize(container) {
     const width = Math.max(container.clientWidth, 1);
     const height = Math.max(container.clientHeight, 1);
@@ -308,6 +391,31 @@ export class Viewer {
 
   drawnPose() {
     return { robot: this.robot.pose(), ghosts: this.ghosts.map((g) => g.pose()) };
+  }
+
+  /// The terrain drawn, read back from the scene: boxes {centre, size, yaw}, heightfields
+  /// {vertices, triangles, zRange}, patches {centre, size, mu, color}, legend (its lines).
+  drawnGround() {
+    const p = (v) => [v.x, v.y, v.z];
+    return {
+      boxes: this.terrain.boxes.map((m) => ({
+        centre: p(m.position),
+        size: ((b) => p(b.getSize(new THREE.Vector3())))(new THREE.Box3().setFromBufferAttribute(m.geometry.attributes.position)),
+        yaw: m.rotation.z,
+      })),
+      heightfields: this.terrain.heightfields.map((m) => {
+        m.geometry.computeBoundingBox();
+        const box = m.geometry.boundingBox;
+        return { vertices: m.geometry.attributes.position.count, triangles: m.geometry.index.count / 3, zRange: [box.min.z, box.max.z] };
+      }),
+      patches: this.terrain.patches.map((m) => ({
+        centre: p(m.position),
+        size: [m.geometry.parameters.width, m.geometry.parameters.height],
+        mu: m.userData.mu,
+        color: `#${m.material.color.getHexString()}`,
+      })),
+      legend: this.legend ? [...this.legend.children].map((row) => row.textContent) : [],
+    };
   }
 
   drawnContact(contact) {
