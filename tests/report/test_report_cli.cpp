@@ -59,6 +59,10 @@ TEST_F(ReportCli, WritesOneSelfContainedPageNextToThePlanAndPrintsItsPath) {
   EXPECT_EQ(data.at("summary").at("history").at("normalized_cost").size(),
             readJsonFile(dir / "summary.json").at("history").size());
   EXPECT_TRUE(data.at("executed").empty());
+  // The ground's lists: the plan's planes; boxes, heightfields and patches empty on flat ground.
+  const json& ground = data.at("plan").at("ground");
+  EXPECT_EQ(ground.at("planes").size(), plan.at("ground").at("planes").size());
+  for (const char* list : {"boxes", "heightfields", "patches"}) EXPECT_EQ(ground.at(list), json::array()) << list;
 }
 
 TEST_F(ReportCli, OptimizeWritesTheReportByDefault) {
