@@ -48,22 +48,12 @@ bool overlapsAnyPatch(const Rectangle& r, const std::vector<FrictionPatch>& patc
 }
 
 // The primitives and patches must be valid as a Terrain's (contact/terrain.hpp, which throws
-// naming the field); what is checked here is what MuJoCo can represent (sim/mjcf.hpp).
+// naming the field) and representable (mujocoGroundProblem).
 void validateGround(const GroundGeometry& g) {
   if (g.planes.empty() && g.boxes.empty() && g.heightfields.empty()) return;  // no ground
   const Terrain valid(g);
-  for (std::size_t i = 0; i < g.planes.size(); ++i)
-    require(g.patches.empty() || g.planes[i].normal == Vec3::UnitZ(),
-            "ground.planes[" + std::to_string(i) + "] is not horizontal (normal (0, 0, 1)): MuJoCo's friction is "
-            "per geom, and friction patches can only be cut out of horizontal planes");
-  for (std::size_t i = 0; i < g.boxes.size(); ++i)
-    require(g.boxes[i].yaw == 0.0 || !overlapsAnyPatch(footprint(g.boxes[i]), g.patches),
-            "ground.boxes[" + std::to_string(i) + "] is yawed and overlaps a friction patch: only boxes of yaw 0 "
-            "can be cut along a patch's (world-aligned) boundary");
-  for (std::size_t i = 0; i < g.heightfields.size(); ++i)
-    require(!overlapsAnyPatch(footprint(g.heightfields[i]), g.patches),
-            "ground.heightfields[" + std::to_string(i) + "] overlaps a friction patch: MuJoCo's friction is per "
-            "geom and a heightfield cannot be cut");
+  const std::string problem = mujocoGroundProblem(g);
+  require(problem.empty(), problem);
 }
 
 void validate(const MjcfOptions& o) {
@@ -286,6 +276,22 @@ class MjcfWriter {
 };
 
 }  // namespace
+
+std::string mujocoGroundProblem(const GroundGeometry& g) {
+  for (std::size_t i = 0; i < g.planes.size(); ++i)
+    if (!g.patches.empty() && g.planes[i].normal != Vec3::UnitZ())
+      return "ground.planes[" + std::to_string(i) + "] is not horizontal (normal (0, 0, 1)): MuJoCo's friction is "
+             "per geom, and friction patches can only be cut out of horizontal planes";
+  for (std::size_t i = 0; i < g.boxes.size(); ++i)
+    if (g.boxes[i].yaw != 0.0 && overlapsAnyPatch(footprint(g.boxes[i]), g.patches))
+      return "ground.boxes[" + std::to_string(i) + "] is yawed and overlaps a friction patch: only boxes of yaw 0 "
+             "can be cut along a patch's (world-aligned) boundary";
+  for (std::size_t i = 0; i < g.heightfields.size(); ++i)
+    if (overlapsAnyPatch(footprint(g.heightfields[i]), g.patches))
+      return "ground.heightfields[" + std::to_string(i) + "] overlaps a friction patch: MuJoCo's friction is per "
+             "geom and a heightfield cannot be cut";
+  return "";
+}
 
 std::string toMjcf(const Model& model, const MjcfOptions& options) {
   validate(options);

@@ -1162,6 +1162,12 @@ def plan_json_cases():
     edit("ground-planes-empty", "ground.planes", [], "ground.planes")
     edit("ground-missing", "ground", DELETE, "ground")
     edit("ground-point-text", "ground.planes.0.point", ["a", "b", "c"], "ground.planes[0].point[2]")
+    # a terrain MuJoCo cannot represent (a friction patch on a slope): bad input for --engine mujoco
+    c.append(Case(f, "ground-patch-on-a-slope-in-mujoco", ["track", "{dir}/plan.json", "--engine", "mujoco", "--out", "{out}"],
+                  {"plan.json": plan_edit(lambda p: p.update(ground={
+                      "type": "terrain", "planes": [{"point": [0, 0, 0], "normal": [0.6, 0, 0.8]}],
+                      "patches": [{"min": [0, 0], "max": [1, 1], "mu": 0.3}]}))},
+                  contains=["plan.json: ground:", "ground.planes[0] is not horizontal"], prepopulate=True))
     # report reads plan.json too: the same corruption, through `glissade report DIR`
     for id, change, key in [("not-json", lambda p: "{", ""), ("knots-text", lambda p: p.update(knots="five"), "knots"),
                             ("q-row-short", lambda p: p["q"].__setitem__(0, [0]), "q[0]"),

@@ -273,10 +273,12 @@ TEST(Mjcf, CutsPlanesAndBoxesAlongFrictionPatches) {
   EXPECT_EQ(m->geom_priority[whole], 0);
 }
 
-// What MuJoCo's per-geom friction cannot represent is rejected, naming the primitive.
+// What MuJoCo's per-geom friction cannot represent is rejected, naming the primitive (toMjcf throws
+// what mujocoGroundProblem says).
 TEST(Mjcf, RejectsPatchesOnWhatCannotBeCut) {
   const Model model = handMadeModel({});
   const auto rejects = [&](const GroundGeometry& ground, const std::string& what) {
+    EXPECT_NE(mujocoGroundProblem(ground).find(what), std::string::npos) << mujocoGroundProblem(ground);
     MjcfOptions options;
     options.ground = ground;
     try {
@@ -300,6 +302,7 @@ TEST(Mjcf, RejectsPatchesOnWhatCannotBeCut) {
   field.patches = {patch};
   rejects(field, "ground.heightfields[0] overlaps a friction patch");
   field.heightfields[0].origin = Eigen::Vector2d(1.0, 0.0);  // beside the patch (they share an edge): accepted
+  EXPECT_EQ(mujocoGroundProblem(field), "");
   MjcfOptions options;
   options.ground = field;
   EXPECT_NO_THROW(toMjcf(model, options));

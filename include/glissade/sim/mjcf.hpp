@@ -122,6 +122,10 @@ struct MjcfOptions {
                                     ///< that soft friction constraints allow, >= 0
 };
 
+/// Why MuJoCo cannot represent the ground `ground` (the rejections above, naming the primitive),
+/// or "" when it can.
+std::string mujocoGroundProblem(const GroundGeometry& ground);
+
 /// The MJCF document of `model` (see the top of this file). Throws std::invalid_argument when an
 /// option is out of its range, the ground is not a valid Terrain's geometry (the Terrain
 /// constructor's message) or cannot be represented (above).
