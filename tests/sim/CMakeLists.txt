@@ -19,3 +19,6 @@ glissade_add_cli_test(NAME test_sim_table1 SOURCES test_table1.cpp LIBS nlohmann
 # One scenario file on every shipped quadruped, and on 1 kg and 100 kg copies (acceptance).
 glissade_add_cli_test(NAME test_sim_any_robot SOURCES test_any_robot.cpp LIBS nlohmann_json::nlohmann_json
   LABELS acceptance TIMEOUT 3600)
+# Terrain scenarios planned and replayed in MuJoCo on the same terrain (acceptance).
+glissade_add_cli_test(NAME test_sim_terrain_scenarios SOURCES test_terrain_scenarios.cpp LIBS nlohmann_json::nlohmann_json
+  LABELS acceptance TIMEOUT 1800)
