@@ -130,10 +130,7 @@ PlanMetrics computeMetrics(const Model& model, const Plan& plan, const ContactCl
     Eigen::Vector2d cop = Eigen::Vector2d::Zero();
     // Each contact's Coulomb coefficient, as the step used it: from the plan's ground at the
     // step's midpoint q (+) dt/2 v (stepper.hpp), where the normals were taken.
-    integrate(model, plan.q[n], (0.5 * plan.dt) * plan.v[n], qm);
-    forwardKinematics(model, data, qm);
-    contactKinematics(model, data);
-    contactFrames(model, data, *plan.contact.ground, frames);
+    halfStepContactFrames(model, data, plan.q[n], (0.5 * plan.dt) * plan.v[n], *plan.contact.ground, qm, frames);
     for (int i = 0; i < nf; ++i) {
       const Vec3 F = plan.contactForces[n].col(i), normal = plan.contactNormals[n].col(i);
       const double Fn = normalPart(F, normal);

@@ -170,10 +170,7 @@ void addContactKinematics(const Model& model, const ContactClassification& class
     p.contactPositions.push_back(data.contactPosition);
   }
   for (int s = 0; s < S; ++s) {
-    integrate(model, p.q[s], 0.5 * p.dt * p.v[s], qm);
-    forwardKinematics(model, data, qm);
-    contactKinematics(model, data);
-    contactFrames(model, data, ground, frames);
+    halfStepContactFrames(model, data, p.q[s], (0.5 * p.dt) * p.v[s], ground, qm, frames);
     Eigen::VectorXd gaps(nf);
     Matrix3X normals(3, nf);
     for (int f = 0; f < nf; ++f) {

@@ -73,12 +73,8 @@ StepStatus Stepper::step(StepperData& data, const Eigen::Ref<const Eigen::Vector
 
   // 1. Forward-Euler half step of the positions.
   data.vMean = (0.5 * dt) * v0;
-  integrate(model, q0, data.vMean, data.qm);
-
   // 2. Contact quantities at the midpoint, each contact in its ground frame.
-  forwardKinematics(model, dyn, data.qm);
-  contactKinematics(model, dyn);
-  contactFrames(model, dyn, *options_.contact.ground, data.frames);
+  halfStepContactFrames(model, dyn, q0, data.vMean, *options_.contact.ground, data.qm, data.frames);
   for (int i = 0; i < nc; ++i) {
     data.mu[i] = frictionCoefficient(data.frames[i], options_.contact.mu);
     data.gaps[i] = data.frames[i].gap;
@@ -136,6 +132,15 @@ StepStatus Stepper::step(StepperData& data, const Eigen::Ref<const Eigen::Vector
   if (nc > 0 && data.qpResult.status == ConeQpStatus::NonFiniteInput) return StepStatus::NonFinite;
   if (nc > 0 && !data.qpResult.converged()) return StepStatus::ContactInexact;
   return StepStatus::Ok;
+}
+
+void halfStepContactFrames(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+                           const Eigen::Ref<const Eigen::VectorXd>& halfStep, const Ground& ground, Eigen::VectorXd& qm,
+                           std::vector<ContactFrame>& frames) {
+  integrate(model, q, halfStep, qm);
+  forwardKinematics(model, data, qm);
+  contactKinematics(model, data);
+  contactFrames(model, data, ground, frames);
 }
 
 }  // namespace glissade

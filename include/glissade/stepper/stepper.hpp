@@ -188,4 +188,13 @@ class Stepper {
   StepperOptions options_;
 };
 
+/// Steps 1-2 of the step up to the contact frames: q_m = q (+) halfStep (halfStep = (dt/2) v0),
+/// the kinematics of `data` at q_m (forwardKinematics, contactKinematics) and the frames of every
+/// contact there (gap, normal, friction: what the step solves with). The step calls it, and so does
+/// code that re-derives from a trajectory what its steps saw (plan metrics, tracking). No
+/// allocation; qm has nq entries and frames ncontacts.
+void halfStepContactFrames(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+                           const Eigen::Ref<const Eigen::VectorXd>& halfStep, const Ground& ground, Eigen::VectorXd& qm,
+                           std::vector<ContactFrame>& frames);
+
 }  // namespace glissade
