@@ -253,10 +253,13 @@ void Terrain::query(const Vec3& centre, double radius, GroundQuery& out) const {
     out.constantNormal = true;
   }
   out.gap = best - radius;
-  out.friction = 0.0;
-  for (const FrictionPatch& p : geometry_.patches)
-    if (centre.x() >= p.min.x() && centre.x() <= p.max.x() && centre.y() >= p.min.y() && centre.y() <= p.max.y())
-      out.friction = p.mu;
+  out.friction = patchFriction(geometry_.patches, centre.x(), centre.y());
+}
+
+double patchFriction(const std::vector<FrictionPatch>& patches, double x, double y) {
+  for (auto p = patches.rbegin(); p != patches.rend(); ++p)
+    if (x >= p->min.x() && x <= p->max.x() && y >= p->min.y() && y <= p->max.y()) return p->mu;
+  return 0.0;
 }
 
 double Terrain::height(double x, double y) const {

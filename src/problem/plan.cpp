@@ -138,7 +138,7 @@ PlanMetrics computeMetrics(const Model& model, const Plan& plan, const ContactCl
       const double speed = tangentialPart(plan.contactVelocities[n].col(i), normal).norm();
       m.maxClearance[i] = std::max(m.maxClearance[i], gap);
       m.maxPenetration = std::max(m.maxPenetration, -gap);
-      const double mu = frictionCoefficient(frames[i], plan.contact.mu);
+      const double mu = frictionCoefficient(frames[i].friction, plan.contact.mu);
       m.maxConeViolation = std::max(m.maxConeViolation, tangentialPart(F, normal).norm() - mu * Fn);
       const bool open = plan.modes[n][i] == ContactMode::Open;
       if (open) {

@@ -210,13 +210,9 @@ class MjcfWriter {
     return c;
   }
 
-  // The mu of the last patch containing `point`, else the options' friction.
+  // The Coulomb coefficient at `point`: a patch's, else the options' friction (as the contact step's).
   double frictionAt(const Eigen::Vector2d& point) const {
-    const std::vector<FrictionPatch>& patches = options_.ground.patches;
-    const auto inside = std::find_if(patches.rbegin(), patches.rend(), [&](const FrictionPatch& p) {
-      return (point.array() >= p.min.array()).all() && (point.array() <= p.max.array()).all();
-    });
-    return inside == patches.rend() ? options_.friction : inside->mu;
+    return frictionCoefficient(patchFriction(options_.ground.patches, point.x(), point.y()), options_.friction);
   }
 
   void box(const Vec3& centre, const Vec3& halfExtents, double yaw, double mu) {

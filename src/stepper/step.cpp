@@ -71,12 +71,12 @@ StepStatus Stepper::step(StepperData& data, const Eigen::Ref<const Eigen::Vector
   else
     data.appliedTorque = u;
 
-  // 1. Forward-Euler half step of the positions.
+  // 1.-2. Forward-Euler half step of the positions, and the contact quantities at the midpoint,
+  // each contact in its ground frame.
   data.vMean = (0.5 * dt) * v0;
-  // 2. Contact quantities at the midpoint, each contact in its ground frame.
   halfStepContactFrames(model, dyn, q0, data.vMean, *options_.contact.ground, data.qm, data.frames);
   for (int i = 0; i < nc; ++i) {
-    data.mu[i] = frictionCoefficient(data.frames[i], options_.contact.mu);
+    data.mu[i] = frictionCoefficient(data.frames[i].friction, options_.contact.mu);
     data.gaps[i] = data.frames[i].gap;
     detail::rowsInContactFrame(data.frames[i].rotation, model.supportDofs(model.contact(i).body), dyn.contactJacobian,
                                i, data.contactJacobian);

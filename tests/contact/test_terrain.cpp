@@ -265,9 +265,9 @@ TEST(Terrain, FrictionPatchesLaterOnTopBoundaryIncluded) {
   EXPECT_EQ(queryAt(t, Vec3(1.21, 0.2, 0.0)).friction, 0.0);
   ContactFrame frame;
   contactFrame(queryAt(t, Vec3(0.6, 0.0, 0.0)), frame);
-  EXPECT_EQ(frictionCoefficient(frame, 0.7), 0.1);
+  EXPECT_EQ(frictionCoefficient(frame.friction, 0.7), 0.1);
   contactFrame(queryAt(t, Vec3(0.2, 0.0, 0.0)), frame);
-  EXPECT_EQ(frictionCoefficient(frame, 0.7), 0.7);
+  EXPECT_EQ(frictionCoefficient(frame.friction, 0.7), 0.7);
 }
 
 TEST(Terrain, GeometryRoundTripsAndBadGeometryIsNamed) {

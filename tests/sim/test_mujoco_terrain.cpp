@@ -107,7 +107,7 @@ class MujocoGround {
 double coefficient(const GroundQuery& query) {
   ContactFrame frame;
   contactFrame(query, frame);
-  return frictionCoefficient(frame, kMu);
+  return frictionCoefficient(frame.friction, kMu);
 }
 
 // A slope, a step of two boxes on it, a yawed box and a heightfield.

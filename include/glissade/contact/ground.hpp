@@ -19,7 +19,7 @@
 //
 // Friction: a ground may set the Coulomb coefficient per region (terrain.hpp's friction patches).
 // query() reports it as `friction`, 0 where the ground sets none, and the contact frame carries it;
-// the coefficient that applies is frictionCoefficient(frame, scenario mu). It is piecewise
+// the coefficient that applies is frictionCoefficient(frame.friction, scenario mu). It is piecewise
 // constant in the contact position, so it has no derivative in the contact step.
 //
 // Geometry: what a simulator or viewer needs to rebuild the ground (the MuJoCo plant, the report,
@@ -122,8 +122,8 @@ void contactFrame(const GroundQuery& query, ContactFrame& out);
 /// (contactKinematics), into frames[0 .. ncontacts).
 void contactFrames(const Model& model, const Data& data, const Ground& ground, std::vector<ContactFrame>& frames);
 
-/// The Coulomb coefficient of a contact with frame `frame`: the ground's where it sets one, else
-/// the scenario's `mu`.
-inline double frictionCoefficient(const ContactFrame& frame, double mu) { return frame.friction > 0.0 ? frame.friction : mu; }
+/// The Coulomb coefficient where the ground sets `groundFriction` (GroundQuery / ContactFrame
+/// friction, 0: none): the ground's where it sets one, else the scenario's `mu`.
+inline double frictionCoefficient(double groundFriction, double mu) { return groundFriction > 0.0 ? groundFriction : mu; }
 
 }  // namespace glissade

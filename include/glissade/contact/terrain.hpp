@@ -41,8 +41,8 @@
 //   Where no primitive applies at all (a heightfield alone, the sphere beside its rectangle) the
 //   gap is kNoGroundGap with the vertical normal: the contact is far in the air.
 //
-// Friction: query() reports the mu of the last patch containing (p_x, p_y), 0 outside every patch
-// (contactFrame then applies the scenario's mu).
+// Friction: query() reports patchFriction(patches, p_x, p_y): the mu of the last patch containing
+// (p_x, p_y), 0 outside every patch (frictionCoefficient then applies the scenario's mu).
 //
 // A terrain is built from its geometry description and reports it back unchanged (geometry()),
 // which plan files and the MuJoCo plant use to rebuild the same ground. Construction validates it
@@ -101,6 +101,9 @@ struct HeightfieldSample {
   Eigen::Matrix2d hessian = Eigen::Matrix2d::Zero();   ///< [1/m]
 };
 HeightfieldSample sampleHeightfield(const GroundHeightfield& field, double x, double y);
+
+/// The mu of the last of `patches` containing (x, y) (boundary included), 0 outside every patch.
+double patchFriction(const std::vector<FrictionPatch>& patches, double x, double y);
 
 /// The bound above on |Catmull-Rom surface - triangulated surface| for `field` [m].
 double heightfieldMismatch(const GroundHeightfield& field);

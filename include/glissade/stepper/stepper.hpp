@@ -9,7 +9,7 @@
 // its gap d_i and frame R_i = [t1 t2 n] (world); J_i = R_i^T J_w,i is its translational Jacobian
 // in that frame (J_w,i the world one of contactKinematics), so impulses, velocities and the cone
 // live in the contact frame, the normal on row 3i + 2. On flat ground R_i = I. The frame also
-// gives the contact's Coulomb coefficient mu_i = frictionCoefficient(frame_i, options mu): the
+// gives the contact's Coulomb coefficient mu_i = frictionCoefficient(frame_i.friction, options mu): the
 // ground's where it sets one (a friction patch), else the scenario's. Every use of the friction
 // coefficient below (the cones K_mu_i, De Saxce's map, the regimes, D and R of the derivatives)
 // is per contact with mu_i. mu_i is piecewise constant in the contact position, so the
@@ -132,7 +132,7 @@ struct StepperData {
   Eigen::VectorXd saturationSlope;   ///< d u_hat / d u (nu; the Jacobian is diagonal); ones without saturation
   Data dynamics;                     ///< kinematics and dynamics at the half step q_m (contactPosition: sphere centres)
   std::vector<ContactFrame> frames;  ///< per contact at q_m: gap, frame R_i, derivatives (ground.hpp)
-  Eigen::VectorXd mu;                ///< nc: mu_i = frictionCoefficient(frames[i], options mu) [-]
+  Eigen::VectorXd mu;                ///< nc: mu_i = frictionCoefficient(frames[i].friction, options mu) [-]
   Eigen::MatrixXd contactJacobian;   ///< 3nc x nv: rows 3i..3i+2 = R_i^T J_w,i, contact i in its frame
   Eigen::VectorXd gaps;              ///< nc: d_i at q_m [m]
   Eigen::VectorXd f;                 ///< 3nc: impulses in the contact frames [N s]
