@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -176,6 +177,13 @@ TEST_P(BadTerrain, IsRefusedNamingFileAndKey) {
   std::ofstream(kDir / "fake.png") << "not an image";
   writePng(kDir / "rgb.png", 2, 2, {0, 1, 2, 3}, 8, true);
   writePng(kDir / "grey.png", 2, 2, {0, 1, 2, 3}, 8);
+  if (!fs::exists(kDir / "huge.png")) writePng(kDir / "huge.png", 1001, 1000, std::vector<unsigned>(1001 * 1000, 7), 8);
+  {  // a valid PNG cut in the middle of its image data
+    writePng(kDir / "whole.png", 64, 64, std::vector<unsigned>(64 * 64, 9000), 16);
+    std::ifstream in(kDir / "whole.png", std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::ofstream(kDir / "truncated.png", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  }
   const std::string file = writeScenario(c.name, c.terrain);
   try {
     loadScenario(file);
@@ -214,6 +222,10 @@ const Refused kRefused[] = {
    "greyscale PNG", "rgb.png"},
   {"not_a_png", "terrain: {heightfields: [{file: fake.png, origin: [0, 0], size: [1, 1], height_range: [0, 1]}]}\n", "",
    "PNG signature", "fake.png"},
+  {"truncated_png", "terrain: {heightfields: [{file: truncated.png, origin: [0, 0], size: [1, 1], height_range: [0, 1]}]}\n",
+   "", "a readable PNG heightfield", "truncated.png"},
+  {"too_many_samples", "terrain: {heightfields: [{file: huge.png, origin: [0, 0], size: [1, 1], height_range: [0, 1]}]}\n",
+   "", "at most 1000000 samples", "huge.png"},
   {"base_above", "terrain: {heightfields: [{file: good.csv, origin: [0, 0], size: [1, 1], base: 0.05}]}\n",
    "terrain.heightfields[0].base", "below the lowest sample"},
   {"zero_size", "terrain: {heightfields: [{file: good.csv, origin: [0, 0], size: [0, 1]}]}\n", "terrain.heightfields[0].size[0]", "> 0"},
