@@ -252,6 +252,11 @@ def scenario_key_cases():
     add("initial-base-position-nan", "initial_state.base_position", [0, 0, Raw(".nan")], "initial_state.base_position[2]")
     add("initial-base-yaw-text", "initial_state.base_yaw", "north", "initial_state.base_yaw")
     add("initial-base-yaw-inf", "initial_state.base_yaw", Raw(".inf"), "initial_state.base_yaw")
+    add("initial-base-pitch-text", "initial_state.base_pitch", "up", "initial_state.base_pitch")
+    add("initial-base-pitch-nan", "initial_state.base_pitch", Raw(".nan"), "initial_state.base_pitch")
+    add("initial-base-pitch-1e308", "initial_state.base_pitch", 1e308, "initial_state.base_pitch")
+    add("initial-base-pitch-past-vertical", "initial_state.base_pitch", 91, "initial_state.base_pitch",
+        contains=["[-90, 90]"])
     add("initial-joints-list", "initial_state.joints", [0, 0, 0], "initial_state.joints")
     add("initial-joints-unknown", "initial_state.joints", {"ELBOW": 0}, "initial_state.joints.ELBOW")
     add("initial-joints-fixed", "initial_state.joints", {"shank_to_foot": 0}, "initial_state.joints.shank_to_foot")
