@@ -60,6 +60,10 @@ void FlatGround::query(const Vec3& centre, double radius, GroundQuery& out) cons
   out.friction = 0.0;
 }
 
-GroundGeometry FlatGround::geometry() const { return {{GroundPlane{Vec3(0.0, 0.0, height_), Vec3::UnitZ()}}}; }
+GroundGeometry FlatGround::geometry() const {
+  GroundGeometry g;
+  g.planes.push_back({Vec3(0.0, 0.0, height_), Vec3::UnitZ()});
+  return g;
+}
 
 }  // namespace glissade

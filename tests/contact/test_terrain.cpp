@@ -36,7 +36,9 @@ void expectDerivatives(const Ground& g, const Vec3& p, const std::string& where,
   exact.bottomRows(3) = q.normalJacobian;
   EXPECT_LT(fd::relativeError(exact, fd), tolerance) << where << "\nexact\n" << exact << "\nfd\n" << fd;
   EXPECT_NEAR(q.normal.norm(), 1.0, 1e-14) << where;
-  if (q.constantNormal) EXPECT_EQ(q.normalJacobian.cwiseAbs().maxCoeff(), 0.0) << where;
+  if (q.constantNormal) {
+    EXPECT_EQ(q.normalJacobian.cwiseAbs().maxCoeff(), 0.0) << where;
+  }
 }
 
 GroundGeometry slope(double degrees) {
