@@ -25,7 +25,7 @@ class ScenarioParser {
 
   Scenario parse() {
     y_.checkKeys(root_, "", {"name", "robot", "horizon", "dt", "mu", "contact", "input_saturation", "initial_state",
-                             "initial_guess", "length_unit", "costs", "solver", "mpc", "terrain"});
+                             "initial_guess", "length_unit", "weight_unit", "costs", "solver", "mpc", "terrain"});
     Scenario s;
     s.file = y_.file();
     s.name = root_["name"] ? y_.name(root_["name"], "name") : fs::path(y_.file()).stem().string();
@@ -77,7 +77,18 @@ class ScenarioParser {
       else if (unit != "m")
         y_.fail("length_unit", "m or leg_length (got '" + unit + "')");
     }
-    const CostParseContext context{y_, *model_, x0_, lengthUnit};
+    WeightUnits weightUnits;
+    if (root_["weight_unit"]) {
+      const std::string unit = y_.string(root_["weight_unit"], "weight_unit");
+      if (unit == "robot") {
+        if (!(model_->gravity().norm() > 0.0))
+          y_.fail("weight_unit", "si for a robot without gravity (the robot units derive from g)");
+        weightUnits = WeightUnits::robot(*model_);
+      } else if (unit != "si") {
+        y_.fail("weight_unit", "si or robot (got '" + unit + "')");
+      }
+    }
+    const CostParseContext context{y_, *model_, x0_, lengthUnit, weightUnits};
     s.costs = parseCosts(context, y_.required(root_, "", "costs"), "costs", registry_);
     if (root_["solver"]) parseSolver(root_["solver"], s.solver);
     if (root_["mpc"]) s.mpc = mpc(root_["mpc"], s.stepper.dt);

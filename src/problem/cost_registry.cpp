@@ -1,5 +1,6 @@
 #include "glissade/problem/cost_registry.hpp"
 
+#include <cmath>
 #include <numbers>
 #include <stdexcept>
 
@@ -46,6 +47,42 @@ std::vector<std::string> CostTermRegistry::keys() const {
   std::vector<std::string> out;
   for (const auto& [key, type] : types_) out.push_back(key);
   return out;
+}
+
+WeightUnits WeightUnits::robot(const Model& model) {
+  const double m = model.totalMass(), L = model.legLength(), g = model.gravity().norm();
+  if (!(m > 0.0) || !(g > 0.0) || !std::isfinite(m * g))
+    throw std::invalid_argument("WeightUnits::robot: the robot needs a positive mass and gravity");
+  return {L, std::sqrt(g * L), std::sqrt(g / L), m * g * L, m * g};
+}
+
+namespace {
+
+bool prismatic(const Model& model, int joint) { return model.body(joint + 1).jointType == JointType::Prismatic; }
+
+}  // namespace
+
+Eigen::VectorXd CostParseContext::stateWeightScale() const {
+  const int nv = model.nv(), nu = model.nu();
+  const WeightUnits& s = weightUnits;
+  Eigen::VectorXd scale(2 * nv);
+  scale.segment<3>(0).setConstant(weight(1.0, s.length));
+  scale.segment<3>(3).setOnes();
+  scale.segment<3>(nv).setConstant(weight(1.0, s.linearVelocity));
+  scale.segment<3>(nv + 3).setConstant(weight(1.0, s.angularVelocity));
+  for (int j = 0; j < nu; ++j) {
+    const bool p = prismatic(model, j);
+    scale[6 + j] = p ? weight(1.0, s.length) : 1.0;
+    scale[nv + 6 + j] = weight(1.0, p ? s.linearVelocity : s.angularVelocity);
+  }
+  return scale;
+}
+
+Eigen::VectorXd CostParseContext::effortWeightScale() const {
+  Eigen::VectorXd scale(model.nu());
+  for (int j = 0; j < model.nu(); ++j)
+    scale[j] = weight(1.0, prismatic(model, j) ? weightUnits.force : weightUnits.torque);
+  return scale;
 }
 
 Eigen::VectorXd CostParseContext::restingState() const {

@@ -272,6 +272,8 @@ def scenario_key_cases():
         add("initial-guess-" + id, "initial_guess", v, "initial_guess")
     for id, v in [("unknown", "ft"), ("number", 1), ("list", ["m"]), ("empty", "")]:
         add("length-unit-" + id, "length_unit", v, "length_unit")
+    for id, v in [("unknown", "kg"), ("number", 1), ("list", ["robot"]), ("empty", "")]:
+        add("weight-unit-" + id, "weight_unit", v, "weight_unit")
     # solver
     add("solver-list", "solver", [1], "solver")
     add("solver-unknown", "solver.step", 1, "solver.step")

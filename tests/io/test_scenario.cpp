@@ -13,6 +13,7 @@
 #include "glissade/io/plan_io.hpp"
 #include "glissade/io/scenario.hpp"
 #include "glissade/io/sweep.hpp"
+#include "glissade/model/robot_loader.hpp"
 #include "scenario_checks.hpp"
 
 namespace glissade {
@@ -131,6 +132,109 @@ TEST(Scenario, LengthsInLegLengths) {
   const Scenario same = loadScenario(writeScenario("lengths_m_again", "length_unit: m\n" + body));
   EXPECT_EQ(testing::stateReference(same.costs.terminal, "goal"), gm);
   expectInputError(writeScenario("bad_length_unit", "length_unit: ft\n" + body), "length_unit", "m or leg_length");
+}
+
+// weight_unit: robot reads every weight per robot unit of its residual (WeightUnits): the same
+// cost parts as the file whose weights are converted by hand to SI, w / s^2 with s from the
+// robot's mass m, leg length L and gravity g: L for positions and heights, sqrt(g L) for linear
+// velocities, sqrt(g / L) for angular and revolute joint velocities, m g L for torques, m g for
+// forces, L sqrt(g L) for the clearance residual, 1 for angles. On ANYmal and on a test leg with
+// revolute and prismatic joints (joint `slide`).
+TEST(Scenario, WeightsInRobotUnits) {
+  const auto num = [](double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.17g", v);
+    return std::string(text);
+  };
+  const auto triple = [&](double v) { return "[" + num(v) + ", " + num(v) + ", " + num(v) + "]"; };
+  struct Robot {
+    std::string file, contact;
+    std::vector<std::string> prismatic;  // joints whose units are lengths and forces
+  };
+  const std::vector<Robot> robots = {{kSource + "/models/anymal/anymal.yaml", "LF", {}},
+                                     {kSource + "/tests/model/data/leg.yaml", "toe", {"slide"}}};
+  for (const Robot& robot : robots) {
+    SCOPED_TRACE(robot.file);
+    const Model model = loadRobot(robot.file);
+    const double m = model.totalMass(), L = model.legLength(), g = model.gravity().norm();
+    const double V = std::sqrt(g * L), W = std::sqrt(g / L), T = m * g * L, F = m * g;
+    // Per-joint values: one for every revolute joint ('*'), one for each prismatic joint.
+    const auto joints = [&](double revolute, double prismatic) {
+      std::string out = "{'*': " + num(revolute);
+      for (const std::string& j : robot.prismatic) out += ", " + j + ": " + num(prismatic);
+      return out + "}";
+    };
+    // The cost section with each weight w divided by the square of the unit its residual has
+    // (all units 1 gives the file as written).
+    const auto body = [&](double L, double V, double W, double T, double F) {
+      const auto per = [](double w, double unit) { return w / (unit * unit); };
+      const std::string c = robot.contact;
+      return "horizon: 1.0\ncosts:\n"
+             "  regularization: {base_position: " + triple(per(3, L)) + ", base_orientation: [2, 2, 2], "
+             "base_linear_velocity: " + triple(per(5, V)) + ", base_angular_velocity: " + triple(per(7, W)) +
+             ", joint_position: " + joints(11, per(11, L)) + ", joint_velocity: " + joints(per(13, W), per(13, V)) + "}\n"
+             "  input: " + joints(per(17, T), per(17, F)) + "\n"
+             "  goal:\n    base_displacement: [0.3, 0.1, 0]\n    weights: {base_position: " + triple(per(19, L)) +
+             ", base_linear_velocity: " + triple(per(23, V)) + "}\n"
+             "  references: [{name: r, windows: [[0, 1]], weights: {base_angular_velocity: " + triple(per(29, W)) +
+             "}}]\n"
+             "  foot_heights: [{contact: " + c + ", height: 0.2, weight: " + num(per(31, L)) + "}]\n"
+             "  joint_limits: {weight: 37, margin: 100}\n"
+             "  torque_limits: {weight: " + num(per(41, T)) + ", fraction: 0.001}\n"
+             "  base_velocity: {linear: [0.5, 0, 0], angular: [0, 0, 1], weights: {linear: " + triple(per(43, V)) +
+             ", angular: " + triple(per(47, W)) + "}}\n"
+             "  foot_clearance: {clearance: 0.3, weight: " + num(per(53, L * V)) + "}\n";
+    };
+    const auto load = [&](const std::string& name, const std::string& text) {
+      const fs::path file = fs::temp_directory_path() / "glissade_scenario_test" / (name + ".yaml");
+      fs::create_directories(file.parent_path());
+      std::ofstream(file) << "robot: " << robot.file << "\n" << text;
+      return loadScenario(file.string());
+    };
+    const Scenario robotUnits = load("weights_robot_units", "weight_unit: robot\n" + body(1, 1, 1, 1, 1));
+    const Scenario si = load("weights_si", body(L, V, W, T, F));
+    const Scenario asWritten = load("weights_as_written", "weight_unit: si\n" + body(1, 1, 1, 1, 1));
+    const auto parts = [](const Scenario& sc) {
+      const StageProblem problem = scenarioProblem(sc);
+      auto ws = problem.createWorkspace();
+      Eigen::VectorXd x = sc.x0;
+      x.tail(sc.model->nv()).setConstant(0.2);
+      Eigen::VectorXd next(x.size()), out = Eigen::VectorXd::Zero(problem.costPartCount());
+      double cost = 0.0;
+      EXPECT_TRUE(problem.step(0, x, Eigen::VectorXd::Constant(sc.model->nu(), 0.5), *ws, next, cost, out));
+      EXPECT_TRUE(problem.terminalCost(x, *ws, cost, out));
+      return out;
+    };
+    const Eigen::VectorXd pr = parts(robotUnits), ps = parts(si), pw = parts(asWritten);
+    ASSERT_EQ(pr.size(), ps.size());
+    const StageProblem problem = scenarioProblem(si);
+    for (int i = 0; i < pr.size(); ++i) {
+      const std::string part = problem.costPartName(i);
+      EXPECT_GT(ps[i], 0.0) << part << ": every term is active at the test state";
+      // One weight for every joint: on a robot with both joint kinds the SI file cannot state these
+      // two; their per-joint scales are checked below.
+      if ((part == "joint_limits" || part == "torque_limits") && !robot.prismatic.empty()) continue;
+      EXPECT_NEAR(pr[i], ps[i], 1e-12 * std::abs(ps[i])) << part;
+      if (part != "joint_limits") {  // the revolute joints' angles have unit 1
+        EXPECT_GT(std::abs(pr[i] - pw[i]), 1e-9 * std::abs(pw[i])) << part << ": the unit matters";
+      }
+    }
+    if (!robot.prismatic.empty()) {
+      // A prismatic joint's position is per L^2 and its effort per (m g)^2; a revolute joint's per
+      // rad^2 and (m g L)^2.
+      const int slide = model.jointIndex("slide"), hip = model.jointIndex("hip");
+      const CostParseContext context{YamlReader("-"), model, robotUnits.x0, 1.0, WeightUnits::robot(model)};
+      const Eigen::VectorXd state = context.stateWeightScale(), effort = context.effortWeightScale();
+      EXPECT_DOUBLE_EQ(state[6 + slide], 1.0 / (L * L));
+      EXPECT_DOUBLE_EQ(state[model.nv() + 6 + slide], 1.0 / (V * V));
+      EXPECT_DOUBLE_EQ(state[6 + hip], 1.0);
+      EXPECT_DOUBLE_EQ(state[model.nv() + 6 + hip], 1.0 / (W * W));
+      EXPECT_DOUBLE_EQ(effort[slide], 1.0 / (F * F));
+      EXPECT_DOUBLE_EQ(effort[hip], 1.0 / (T * T));
+    }
+  }
+  expectInputError(writeScenario("bad_weight_unit", "weight_unit: kg\nhorizon: 1.0\ncosts: {input: 1}\n"), "weight_unit",
+                   "si or robot");
 }
 
 TEST(Scenario, JointPatternsSetWeights) {
@@ -309,7 +413,10 @@ TEST(Sweep, BadInputInAnyRunEndsTheSweepBeforeItStarts) {
     EXPECT_NE(std::string(e.what()).find("(in run mu=-1)"), std::string::npos) << e.what();
   }
   std::string many;
-  for (int k = 0; k < 101; ++k) many += (k ? "," : "") + std::to_string(0.1 + 0.001 * k);
+  for (int k = 0; k < 101; ++k) {
+    if (k) many += ',';
+    many += std::to_string(0.1 + 0.001 * k);
+  }
   try {
     runSweep(f, {parseSweepAxis("mu=" + many), parseSweepAxis("contact.c2=" + many)}, dir.string(), SweepOptions{});
     FAIL() << "no error for 10201 runs";

@@ -25,7 +25,13 @@
 //   length_unit: m                       # or leg_length: the costs' lengths (base displacements,
 //                                        # contact heights, clearances; linear velocity commands
 //                                        # per second) in the robot's leg length (Model::legLength),
-//                                        # so one file serves robots of any size; weights stay SI
+//                                        # so one file serves robots of any size
+//   weight_unit: si                      # or robot: every cost weight per robot unit of its
+//                                        # residual (lengths in leg lengths L, velocities in
+//                                        # sqrt(g L) and sqrt(g / L), torques in m g L; WeightUnits,
+//                                        # problem/cost_registry.hpp), so one file's weights serve
+//                                        # robots of any mass and size; the solver's
+//                                        # regularizations stay in SI (cost / (N m)^2)
 //   costs:                             # cost terms by key (problem/cost_registry.hpp), in file order;
 //                                      # each term reports its value under its name
 //     regularization: WEIGHTS           # running (x - x_nom)^T Q (x - x_nom), x_nom = initial pose at rest

@@ -28,6 +28,29 @@
 
 namespace glissade {
 
+/// Units of the cost weights (scenario `weight_unit`). For `robot`, from the robot's mass m
+/// (Model::totalMass), leg length L (Model::legLength) and gravity g = |Model::gravity| > 0, a
+/// weight w is given per robot unit s of its residual and is w / s^2 per SI unit, with s
+///   L        [m]      for lengths (base position, contact heights, prismatic joint positions),
+///   sqrt(gL) [m/s]    for linear velocities (base, prismatic joints),
+///   sqrt(g/L) [1/s]   for angular velocities (base, revolute joints),
+///   m g L    [N m]    for torques (revolute joints), m g [N] for forces (prismatic joints),
+///   1                 for angles [rad],
+/// and products of these for products (the clearance residual, a length times a velocity:
+/// L sqrt(gL)). A cost w r^2 then has the same value for every robot doing the same motion in
+/// these units (a Froude-similar motion: lengths in L, times in sqrt(L/g)), so one file of weights
+/// serves robots of any mass and size. For `si` (the default) every unit is 1: weights per SI unit.
+struct WeightUnits {
+  double length = 1.0;           ///< [m]
+  double linearVelocity = 1.0;   ///< [m/s]
+  double angularVelocity = 1.0;  ///< [1/s]
+  double torque = 1.0;           ///< [N m]
+  double force = 1.0;            ///< [N]
+
+  /// The robot units of `model` (above); std::invalid_argument without gravity or mass.
+  static WeightUnits robot(const Model& model);
+};
+
 /// What a parser may use, and the helpers every term type shares.
 struct CostParseContext {
   const YamlReader& yaml;
@@ -37,7 +60,17 @@ struct CostParseContext {
   /// leg_length): base displacements, contact heights, clearances and commanded linear
   /// velocities (lengths per second) are read in this unit; weights stay per SI unit.
   double lengthUnit = 1.0;
+  /// Units of the weights (scenario `weight_unit`). Every parser converts the weights it reads
+  /// with the helpers below (weight, stateWeightScale, effortWeightScale), for its residual's unit.
+  WeightUnits weightUnits;
 
+  /// A weight w per `unit` of its residual, per SI unit: w / unit^2.
+  double weight(double w, double unit) const { return w / (unit * unit); }
+  /// 1 / s^2 per tangent coordinate of the state (2 nv): base position, orientation, linear and
+  /// angular velocity, then each joint's position and velocity by its type (WeightUnits).
+  Eigen::VectorXd stateWeightScale() const;
+  /// 1 / s^2 per joint effort (nu): torque (revolute) or force (prismatic).
+  Eigen::VectorXd effortWeightScale() const;
   /// x0 with zero velocity: the nominal state x_nom of references.
   Eigen::VectorXd restingState() const;
   /// Index of joint `name` (InputError at `key` when the robot has none).
@@ -46,7 +79,8 @@ struct CostParseContext {
   int contact(const std::string& name, const std::string& key) const;
   /// Per-joint values (model/joint_values.hpp), starting from zeros.
   Eigen::VectorXd jointValues(const YAML::Node& node, const std::string& key) const;
-  /// WEIGHTS of a state term (2 nv, tangent order; zeros when `node` is undefined):
+  /// WEIGHTS of a state term (2 nv, tangent order; zeros when `node` is undefined), as written
+  /// (per weightUnits; the state term's parsers convert them with stateWeightScale):
   ///   base_position [3], base_orientation [3], base_linear_velocity [3], base_angular_velocity
   ///   [3] (each optional, >= 0), joint_position and joint_velocity (per-joint values).
   Eigen::VectorXd stateWeights(const YAML::Node& node, const std::string& key) const;

@@ -26,7 +26,7 @@ CostTermType torqueLimitsCostType() {
             const Eigen::VectorXd limit = fraction * c.model.effortLimit();
             out.push_back({StagePlacement::Running, key,
                            CostEntry{"torque_limits", std::make_shared<const AppliedTorqueTerm>(c.model),
-                                     Activation::bounds(Eigen::VectorXd::Constant(c.model.nu(), weight), -limit, limit),
+                                     Activation::bounds(weight * c.effortWeightScale(), -limit, limit),
                                      {}}});
           },
           "{weight: 1e-2, fraction: 0.05}"};

@@ -79,6 +79,8 @@ CostTermType baseVelocityCostType() {
               if (w["angular"]) weights.tail<3>() = c.yaml.numbers(w["angular"], joinKey(wk, "angular"), 3);
               if ((weights.array() < 0.0).any()) c.yaml.fail(wk, "weights >= 0");
               if (!(weights.array() > 0.0).any()) c.yaml.fail(wk, "some weight > 0 (linear or angular)");
+              weights.head<3>() *= c.weight(1.0, c.weightUnits.linearVelocity);
+              weights.tail<3>() *= c.weight(1.0, c.weightUnits.angularVelocity);
               const std::string name = c.name(e, k, list ? "base_velocity " + std::to_string(index++) : "base_velocity");
               out.push_back({StagePlacement::Running, k,
                              CostEntry{name, std::make_shared<const BaseVelocityTerm>(c.model, command),

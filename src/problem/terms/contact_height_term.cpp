@@ -37,7 +37,8 @@ CostTermType footHeightsCostType() {
               const std::string contact = c.yaml.string(c.yaml.required(f, k, which), joinKey(k, which));
               const int index = c.contact(contact, joinKey(k, which));
               const double height = c.lengthUnit * c.yaml.number(c.yaml.required(f, k, "height"), joinKey(k, "height"));
-              const double weight = c.yaml.nonNegative(c.yaml.required(f, k, "weight"), joinKey(k, "weight"));
+              const double weight = c.weight(c.yaml.nonNegative(c.yaml.required(f, k, "weight"), joinKey(k, "weight")),
+                                             c.weightUnits.length);
               out.push_back({StagePlacement::Running, k,
                              CostEntry{c.name(f, k, contact + " height"),
                                        std::make_shared<const ContactHeightTerm>(c.model, index, height),

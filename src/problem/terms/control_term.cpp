@@ -19,7 +19,7 @@ CostTermType inputCostType() {
   return {[](const CostParseContext& c, const YAML::Node& node, const std::string& key, std::vector<ParsedCostTerm>& out) {
             out.push_back({StagePlacement::Running, key,
                            CostEntry{"input", std::make_shared<const ControlTerm>(c.model),
-                                     Activation::quadratic(c.jointValues(node, key)), {}}});
+                                     Activation::quadratic(c.jointValues(node, key).cwiseProduct(c.effortWeightScale())), {}}});
           },
           "{'*': 1e-3, LF_KFE: 2e-3}"};
 }

@@ -45,7 +45,9 @@ CostTermType footClearanceCostType() {
             c.forEachEntry(node, key, [&](const YAML::Node& e, const std::string& k) {
               c.yaml.checkKeys(e, k, {"name", "clearance", "weight", "contacts", "windows"});
               const double clearance = c.lengthUnit * c.yaml.positive(c.yaml.required(e, k, "clearance"), joinKey(k, "clearance"));
-              const double weight = c.yaml.nonNegative(c.yaml.required(e, k, "weight"), joinKey(k, "weight"));
+              // The residual is a gap times a speed.
+              const double weight = c.weight(c.yaml.nonNegative(c.yaml.required(e, k, "weight"), joinKey(k, "weight")),
+                                             c.weightUnits.length * c.weightUnits.linearVelocity);
               std::vector<int> contacts;
               if (const YAML::Node names = e["contacts"]) {
                 const std::string ck = joinKey(k, "contacts");

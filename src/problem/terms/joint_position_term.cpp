@@ -32,7 +32,7 @@ CostTermType jointLimitsCostType() {
             }
             out.push_back({StagePlacement::Running, key,
                            CostEntry{"joint_limits", std::make_shared<const JointPositionTerm>(c.model),
-                                     Activation::bounds(Eigen::VectorXd::Constant(nu, weight), lower, upper), {}}});
+                                     Activation::bounds(weight * c.stateWeightScale().segment(6, nu), lower, upper), {}}});
           },
           "{weight: 50, margin: 9.3}"};
 }

@@ -55,6 +55,7 @@ namespace {
 void addState(const CostParseContext& c, StagePlacement placement, const std::string& key, std::string name,
               Eigen::VectorXd reference, Eigen::VectorXd weights, std::vector<TimeWindow> windows,
               std::vector<ParsedCostTerm>& out) {
+  weights.array() *= c.stateWeightScale().array();
   out.push_back({placement, key,
                  CostEntry{std::move(name), std::make_shared<const StateTerm>(c.model, std::move(reference)),
                            Activation::quadratic(std::move(weights)), std::move(windows)}});
