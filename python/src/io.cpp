@@ -138,6 +138,8 @@ void bindIo(py::module_& m) {
       }, "(N, nc, 3) ground normals")
       .def_property_readonly("gaps", [](const Plan& p) { return stackRows(p.gaps); },
                              "(N, nc) [m] at the half steps")
+      .def_property_readonly("friction", [](const Plan& p) { return stackRows(p.friction); },
+                             "(N, nc) each contact's Coulomb coefficient over the step (a friction patch's, else mu)")
       .def_property_readonly("feedback", [](const Plan& p) {
         const py::ssize_t rows = p.feedback.empty() ? 0 : p.feedback.front().rows();
         const py::ssize_t cols = p.feedback.empty() ? 0 : p.feedback.front().cols();

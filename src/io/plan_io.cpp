@@ -121,7 +121,7 @@ std::string planToJson(const Model& model, const Plan& plan, const PlanInfo& inf
   j["contact_positions"] = contactPos;
   j["com_positions"] = comPos;
   json u = json::array(), control = json::array(), forces = json::array(), velocities = json::array(),
-       normals = json::array(), gaps = json::array(), modes = json::array();
+       normals = json::array(), gaps = json::array(), friction = json::array(), modes = json::array();
   for (int n = 0; n < N; ++n) {
     u.push_back(vec(plan.u[n]));
     control.push_back(vec(plan.control[n]));
@@ -129,6 +129,7 @@ std::string planToJson(const Model& model, const Plan& plan, const PlanInfo& inf
     velocities.push_back(columns(plan.contactVelocities[n]));
     normals.push_back(columns(plan.contactNormals[n]));
     gaps.push_back(vec(plan.gaps[n]));
+    friction.push_back(vec(plan.friction[n]));
     json m = json::array();
     for (ContactMode mode : plan.modes[n]) m.push_back(toString(mode));
     modes.push_back(m);
@@ -139,6 +140,7 @@ std::string planToJson(const Model& model, const Plan& plan, const PlanInfo& inf
   j["contact_velocities"] = velocities;
   j["contact_normals"] = normals;
   j["gaps"] = gaps;
+  j["friction"] = friction;
   j["contact"] = modes;
   if (!plan.feedback.empty()) {
     json feedback = json::array();
@@ -395,6 +397,19 @@ LoadedPlan readPlanJson(const std::string& path) {
     p.contactNormals = r.points(j, "contact_normals", N, nc);
   }
   p.gaps = r.rows(j, "gaps", N, nc);
+  // Plans written before `friction` was recorded: the plan's mu, which is what every contact had
+  // unless the ground has friction patches (then the coefficients cannot be told from the file).
+  if (j.contains("friction")) {
+    p.friction = r.rows(j, "friction", N, nc);
+    for (std::size_t n = 0; n < N; ++n)
+      if (!(p.friction[n].array() >= 1e-3).all() || !(p.friction[n].array() <= 10.0).all())
+        r.fail(indexKey("friction", n), "friction coefficients in [0.001, 10] (the range of a scenario's mu)");
+  } else if (!p.contact.ground->geometry().patches.empty()) {
+    r.fail("friction", "each contact's friction coefficient per step (missing; a plan on a ground with friction "
+                       "patches records them)");
+  } else {
+    p.friction.assign(N, Eigen::VectorXd::Constant(nc, p.contact.mu));
+  }
   const json& modes = r.member(j, "contact", "contact", "an array of contact modes per step");
   if (!modes.is_array() || modes.size() != N) r.fail("contact", "an array of " + std::to_string(N) + " rows of contact modes");
   for (std::size_t n = 0; n < N; ++n) {

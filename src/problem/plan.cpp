@@ -56,7 +56,7 @@ int firstNonFiniteStep(const Plan& plan) {
   for (std::size_t n = 0; n < knots; ++n)
     if (bad(plan.q, n) || bad(plan.v, n) || bad(plan.u, n) || bad(plan.control, n) || bad(plan.contactPositions, n) ||
         bad(plan.contactForces, n) || bad(plan.contactVelocities, n) || bad(plan.contactNormals, n) || bad(plan.gaps, n) ||
-        bad(plan.feedback, n))
+        bad(plan.friction, n) || bad(plan.feedback, n))
       return static_cast<int>(n);
   return -1;
 }
@@ -101,6 +101,7 @@ Plan rolloutPlan(const Stepper& stepper, const Eigen::VectorXd& x0, const std::v
     plan.contactVelocities.push_back(velocities);
     plan.contactNormals.push_back(normals);
     plan.gaps.push_back(data.gaps);
+    plan.friction.push_back(data.mu);
     plan.modes.push_back(std::move(modes));
   }
   return plan;
@@ -119,8 +120,6 @@ PlanMetrics computeMetrics(const Model& model, const Plan& plan, const ContactCl
   m.baseYaw = yaw * 180.0 / std::numbers::pi;
 
   Data data = model.createData();
-  std::vector<ContactFrame> frames(nf);
-  Eigen::VectorXd qm(model.nq());
   std::vector<int> openSince(nf, -1);
   std::vector<double> openClearance(nf, 0.0);
   int flight = 0;
@@ -128,9 +127,6 @@ PlanMetrics computeMetrics(const Model& model, const Plan& plan, const ContactCl
     bool allOpen = true;
     double normalSum = 0.0;
     Eigen::Vector2d cop = Eigen::Vector2d::Zero();
-    // Each contact's Coulomb coefficient, as the step used it: from the plan's ground at the
-    // step's midpoint q (+) dt/2 v (stepper.hpp), where the normals were taken.
-    halfStepContactFrames(model, data, plan.q[n], (0.5 * plan.dt) * plan.v[n], *plan.contact.ground, qm, frames);
     for (int i = 0; i < nf; ++i) {
       const Vec3 F = plan.contactForces[n].col(i), normal = plan.contactNormals[n].col(i);
       const double Fn = normalPart(F, normal);
@@ -138,8 +134,7 @@ PlanMetrics computeMetrics(const Model& model, const Plan& plan, const ContactCl
       const double speed = tangentialPart(plan.contactVelocities[n].col(i), normal).norm();
       m.maxClearance[i] = std::max(m.maxClearance[i], gap);
       m.maxPenetration = std::max(m.maxPenetration, -gap);
-      const double mu = frictionCoefficient(frames[i].friction, plan.contact.mu);
-      m.maxConeViolation = std::max(m.maxConeViolation, tangentialPart(F, normal).norm() - mu * Fn);
+      m.maxConeViolation = std::max(m.maxConeViolation, tangentialPart(F, normal).norm() - plan.friction[n][i] * Fn);
       const bool open = plan.modes[n][i] == ContactMode::Open;
       if (open) {
         if (openSince[i] < 0) {

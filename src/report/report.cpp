@@ -22,6 +22,7 @@
 //   plan      {scenario, robot {name, mass, joints, bodies[{name, parent}], contacts[{name, radius, body}],
 //              effort_limits}, dt, mu, knots, time, q, body_positions, contact_positions, com_positions,
 //              contact_forces, contact_normals, contact_velocities, contact, u,
+//              friction[N][nc] (each contact's Coulomb coefficient; null in plans without it),
 //              ground {type, planes[{point, normal}], boxes[{centre, half_extents, yaw}],
 //                      heightfields[{origin, size, rows, cols, heights, base}],
 //                      patches[{min, max, mu}]}}                               (from plan.json;
@@ -245,6 +246,11 @@ json pagePlan(const std::string& file, const json& j, RobotSize& size) {
   out["contact"] = r.array(j, "contact", {N, size.contacts},
                            [](const json& x) { return x == "open" || x == "stick" || x == "slip"; }, "of \"open\", \"stick\" or \"slip\"");
   out["u"] = r.numbers(j, "u", {N, size.joints});
+  // Absent in plans from before it was recorded: every contact had the plan's mu.
+  out["friction"] = j.contains("friction")
+                        ? r.array(j, "friction", {N, size.contacts},
+                                  [](const json& x) { return x.is_number() && x.get<double>() > 0.0; }, "positive numbers")
+                        : json(nullptr);
   out["ground"] = pageGround(r, j);
   return out;
 }

@@ -171,13 +171,15 @@ void addContactKinematics(const Model& model, const ContactClassification& class
   }
   for (int s = 0; s < S; ++s) {
     halfStepContactFrames(model, data, p.q[s], (0.5 * p.dt) * p.v[s], ground, qm, frames);
-    Eigen::VectorXd gaps(nf);
+    Eigen::VectorXd gaps(nf), friction(nf);
     Matrix3X normals(3, nf);
     for (int f = 0; f < nf; ++f) {
       gaps[f] = frames[f].gap;
       normals.col(f) = frames[f].normal();
+      friction[f] = frictionCoefficient(frames[f].friction, p.contact.mu);
     }
     p.gaps.push_back(gaps);
+    p.friction.push_back(friction);
     p.contactNormals.push_back(normals);
     forwardKinematics(model, data, p.q[s + 1]);
     contactKinematics(model, data);

@@ -1152,6 +1152,15 @@ def plan_json_cases():
     edit("contact-velocities-text", "contact_velocities.1", "fast", "contact_velocities[1]")
     edit("gaps-short", "gaps.0", [], "gaps[0]")
     edit("gaps-text", "gaps.0", ["deep"], "gaps[0]")
+    text("friction-zero", lambda p: json.dumps({**p, "friction": [[0.0] * len(r) for r in p["friction"]]}), key="friction[0]")
+    edit("friction-text", "friction.0", "slippery", "friction[0]")
+
+    def patch_without_friction(p):
+        del p["friction"]
+        p["ground"]["type"] = "terrain"
+        p["ground"]["patches"] = [{"min": [0, -1], "max": [1, 1], "mu": 0.1}]
+        return json.dumps(p)
+    text("friction-missing-on-a-patch", patch_without_friction, key="friction", contains=["friction patches"])
     edit("contact-modes-unknown", "contact.0", ["flying"], "contact[0]")
     edit("contact-modes-number", "contact.0", [1], "contact[0]")
     edit("contact-modes-missing", "contact", DELETE, "contact")

@@ -103,6 +103,16 @@ const Corruption kCorruptions[] = {
   {"contact_velocities_null", [](json& p) { p["contact_velocities"][0][0][1] = nullptr; }, "contact_velocities[0][0]", "a finite number"},
   {"contact_normals_missing", [](json& p) { p.erase("contact_normals"); }, "contact_normals", "(missing)"},
   {"gaps_empty", [](json& p) { p["gaps"][0] = json::array(); }, "gaps[0]", "an array of 1 numbers"},
+  {"friction_zero", [](json& p) { p["friction"][3][0] = 0; }, "friction[3]", "friction coefficients in [0.001, 10]"},
+  {"friction_width", [](json& p) { p["friction"][1].push_back(0.7); }, "friction[1]", "an array of 1 numbers"},
+  {"friction_nan", [](json& p) { p["friction"][0][0] = nullptr; }, "friction[0]", "finite numbers"},
+  {"friction_missing_on_a_patch",
+   [](json& p) {
+     p.erase("friction");
+     p["ground"]["type"] = "terrain";
+     p["ground"]["patches"] = json::array({{{"min", {0.0, -1.0}}, {"max", {1.0, 1.0}}, {"mu", 0.1}}});
+   },
+   "friction", "a plan on a ground with friction patches records them"},
   {"mode_unknown", [](json& p) { p["contact"][2][0] = "flying"; }, "contact[2]", "\"open\", \"stick\" or \"slip\""},
   {"mode_number", [](json& p) { p["contact"][2][0] = 1; }, "contact[2]", "\"open\", \"stick\" or \"slip\""},
   {"modes_short", [](json& p) { p["contact"].erase(4); }, "contact", "an array of 5 rows"},
@@ -142,6 +152,24 @@ TEST(PlanReader, TheValidPlanReadsBack) {
 
 // A number past the largest double is refused by the JSON reader (it would read as infinity),
 // with its line.
+// Each contact's friction coefficient reads back; a plan written before it was recorded, on a
+// ground without friction patches, reads as the plan's mu for every contact.
+TEST(PlanReader, FrictionCoefficientsReadBackOrAreThePlansMu) {
+  json plan = validPlan();
+  ASSERT_TRUE(plan.contains("friction"));
+  for (json& row : plan.at("friction")) row[0] = 0.25;
+  std::ofstream(kDir / "friction.json") << plan.dump();
+  const Plan read = readPlanJson((kDir / "friction.json").string()).plan;
+  ASSERT_EQ(read.friction.size(), 5u);
+  for (const Eigen::VectorXd& mu : read.friction) EXPECT_EQ(mu, Eigen::VectorXd::Constant(1, 0.25));
+  plan.erase("friction");
+  plan["mu"] = 0.45;
+  std::ofstream(kDir / "no_friction.json") << plan.dump();
+  const Plan earlier = readPlanJson((kDir / "no_friction.json").string()).plan;
+  ASSERT_EQ(earlier.friction.size(), 5u);
+  for (const Eigen::VectorXd& mu : earlier.friction) EXPECT_EQ(mu, Eigen::VectorXd::Constant(1, 0.45));
+}
+
 TEST(PlanReader, ANumberPastTheLargestDoubleNamesItsLine) {
   std::string text = validPlan().dump(1);
   text.replace(text.find("\"dt\": ") + 6, 4, "1e400");

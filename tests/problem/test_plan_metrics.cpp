@@ -37,9 +37,18 @@ TEST(PlanMetrics, ConeViolationUsesEachContactsCoefficient) {
   const Plan onIce = forwardOnto(model, ice);
   for (const StepStatus s : onIce.status) ASSERT_TRUE(usable(s));
   EXPECT_LE(computeMetrics(model, onIce).maxConeViolation, 1e-12 * weight);
+  // The plan records the coefficient each contact had: the patch's under the front feet, the
+  // ground's under the hind feet.
+  ASSERT_EQ(onIce.friction.size(), onIce.u.size());
+  for (const Eigen::VectorXd& mu : onIce.friction) {
+    EXPECT_EQ(mu[0], 0.2);
+    EXPECT_EQ(mu[2], 0.2);
+    EXPECT_EQ(mu[1], 0.7);
+    EXPECT_EQ(mu[3], 0.7);
+  }
   // Planned on uniform ground (mu 0.7): the front feet take more friction than ice allows. Read
-  // against the patch, the same forces leave the front feet's cones; against uniform ground they
-  // do not.
+  // with the patch's coefficients, the same forces leave the front feet's cones; with the uniform
+  // ground's they do not.
   Plan uniform = forwardOnto(model, std::make_shared<const FlatGround>(0.0));
   EXPECT_LE(computeMetrics(model, uniform).maxConeViolation, 1e-12 * weight);
   double excess = 0.0;  // the largest |F_t| - 0.2 F_n of a front foot [N]
@@ -49,7 +58,7 @@ TEST(PlanMetrics, ConeViolationUsesEachContactsCoefficient) {
       excess = std::max(excess, std::hypot(F.x(), F.y()) - 0.2 * F.z());
     }
   ASSERT_GT(excess, 0.01 * weight);
-  uniform.contact.ground = ice;
+  uniform.friction = onIce.friction;
   EXPECT_NEAR(computeMetrics(model, uniform).maxConeViolation, excess, 1e-9 * weight);
 }
 

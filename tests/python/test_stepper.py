@@ -241,6 +241,8 @@ def test_a_python_loop_of_steps_matches_rollout_plan(anymal, standing):
     nc = anymal.ncontacts
     assert plan.contact_positions.shape == (21, nc, 3) and plan.contact_normals.shape == (20, nc, 3)
     assert plan.contact_velocities.shape == (20, nc, 3) and plan.gaps.shape == (20, nc)
+    # Flat ground, no friction patch: every contact had the options' mu at every step.
+    np.testing.assert_array_equal(plan.friction, np.full((20, nc), stepper.options.contact.mu))
     stepper.step(data, states[-2], controls[-1])
     last = data.contacts
     np.testing.assert_allclose(plan.contact_forces[-1], [c.impulse / plan.dt for c in last], rtol=1e-12, atol=1e-12)

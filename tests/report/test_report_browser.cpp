@@ -223,6 +223,8 @@ TEST_F(ReportPage, ShowsSlippingFeetSlippingWhenTheySlip) {
       for (int i = 0; i < 3; ++i)
         EXPECT_NEAR(drawn.at("coneAxis")[i].get<double>(), plan.at("contact_normals")[n][f][i].get<double>(), 1e-6)
             << "state " << k;
+      // ... with the slope of the contact's friction coefficient over that step.
+      EXPECT_NEAR(drawn.at("coneSlope").get<double>(), plan.at("friction")[n][f].get<double>(), 1e-6) << "state " << k;
     }
     // The slip-speed plot: |v_t| of the contact point (flat ground: |v_xy|) while loaded, nothing while open.
     const json& series = r.at("slipSpeeds")[f];
@@ -242,7 +244,7 @@ TEST_F(ReportPage, ShowsSlippingFeetSlippingWhenTheySlip) {
 }
 
 // The terrain is drawn: a yawed box, a heightfield as a mesh of its samples and friction patches
-// in the colour of their mu, named by the legend. The plan is a short_step plan whose ground gets
+// in the colour of their mu, named by the legend; each contact's friction cone has its own mu. The plan is a short_step plan whose ground gets
 // these primitives added (the page draws the ground as given; the motion need not touch it).
 TEST_F(ReportPage, DrawsTheTerrainBoxesHeightfieldAndFrictionPatches) {
   const fs::path dir = optimize("short_step", {"--no-report"});
@@ -257,9 +259,20 @@ TEST_F(ReportPage, DrawsTheTerrainBoxesHeightfieldAndFrictionPatches) {
                                           {"heights", heights}, {"base", -0.2}}});
   ground["patches"] = json::array({{{"min", {-0.3, -0.4}}, {"max", {0.1, -0.2}}, {"mu", 0.2}},
                                    {{"min", {0.2, -0.4}}, {"max", {0.4, -0.1}}, {"mu", 1.1}}});
+  // The first contact on the slippery patch's mu at every step: its cones open at that slope,
+  // the others' at the scenario's mu.
+  for (json& row : plan.at("friction")) row[0] = 0.2;
   std::ofstream(dir / "plan.json") << plan.dump();
   const json r = measure(dir);
   ASSERT_TRUE(r.contains("ground")) << r.dump();
+  const json& contacts = plan.at("robot").at("contacts");
+  ASSERT_TRUE(r.contains("steps")) << r.dump();
+  for (const json& step : r.at("steps"))
+    for (std::size_t f = 0; f < contacts.size(); ++f) {
+      const json& cone = step.at("contacts").at(contacts[f].at("name").get<std::string>());
+      EXPECT_NEAR(cone.at("coneSlope").get<double>(), f == 0 ? 0.2 : plan.at("mu").get<double>(), 1e-6)
+          << "state " << step.at("state") << ", contact " << f;
+    }
   const json& drawn = r.at("ground");
 
   ASSERT_EQ(drawn.at("boxes").size(), 1u) << drawn.dump();

@@ -19,6 +19,9 @@
 //   contact_normals[N][nc][3]         ground normal at the step's midpoint, world (normal and
 //                                     tangential parts of forces and velocities are taken with it)
 //   gaps[N][nc]                       sphere-to-ground gap at the step's midpoint [m]
+//   friction[N][nc]                   each contact's Coulomb coefficient over the step (a friction
+//                                     patch's, else mu); absent in earlier files: mu, which the
+//                                     reader refuses for a ground with friction patches
 //   contact[N][nc]                    "open" | "stick" | "slip"
 //   feedback[N][nu][2 nv]             optional: the gains of the optimizer's policy on the applied
 //                                     torque (Plan::feedback) [N m per unit of x (-) x_ref]

@@ -49,6 +49,9 @@ struct Plan {
   std::vector<Matrix3X> contactVelocities;  ///< N: contact-point velocity after the step [m/s], world
   std::vector<Matrix3X> contactNormals;     ///< N: ground normal at the step's midpoint, world
   std::vector<Eigen::VectorXd> gaps;        ///< N: gap at the step's midpoint [m]
+  /// N: each contact's Coulomb coefficient over the step [-], as the step took it at its midpoint
+  /// (StepperData::mu: a friction patch's, else the contact options' mu).
+  std::vector<Eigen::VectorXd> friction;
   std::vector<std::vector<ContactMode>> modes;  ///< N x ncontacts
   std::vector<StepStatus> status;           ///< N
   /// N gains on the applied torque (nu x 2 nv), or none: the optimizer's feedback policy around
@@ -87,8 +90,7 @@ struct PlanMetrics {
   int loadedFootSteps = 0;               ///< contact-steps not open
   int slidingFootSteps = 0;              ///< of those, in mode Slip
   int longestFlight = 0;                 ///< most consecutive steps with every contact open
-  /// max (|F_t| - mu_i F_n)+ [N], mu_i the contact's Coulomb coefficient (frictionCoefficient of
-  /// its frame from the plan's ground at the step's midpoint, as the stepper takes it)
+  /// max (|F_t| - mu_i F_n)+ [N], mu_i the contact's Coulomb coefficient over the step (Plan::friction)
   double maxConeViolation = 0.0;
   double maxPenetration = 0.0;           ///< max (-gap)+ [m]
   double comCopDeviation = 0.0;          ///< integral of |COM_xy - COP_xy| dt over loaded steps [m s]

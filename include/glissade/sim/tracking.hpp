@@ -116,8 +116,8 @@ struct BasePosture {
 BasePosture basePosture(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q, const Ground& ground);
 
 /// Completes an executed trajectory that has states, dt, the contact model (its ground) and
-/// per-step contact forces with contact positions, velocities, gaps, normals and contact modes
-/// (the definitions of TrackingReport::executed).
+/// per-step contact forces with contact positions, velocities, gaps, normals, friction
+/// coefficients and contact modes (the definitions of TrackingReport::executed).
 void addContactKinematics(const Model& model, const ContactClassification& classification, Plan& p);
 
 struct LoopReport {

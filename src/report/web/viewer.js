@@ -144,23 +144,22 @@ class RobotFigure {
 
 /// Force arrow and friction cone of one contact point.
 class ContactFigure {
-  constructor(scene, dims, mu) {
+  constructor(scene, dims) {
     this.arrow = new THREE.ArrowHelper(Z, new THREE.Vector3(), 1, MODE_COLORS.open);
     scene.add(this.arrow);
-    // Unit cone, apex at the origin, opening along +z; scaled to radius mu h at height h.
+    // Unit cone, apex at the origin, opening along +z; scaled to radius mu h at height h (set()).
     const geometry = new THREE.ConeGeometry(1, 1, 32, 1, true).rotateX(Math.PI).translate(0, 0.5, 0).rotateX(Math.PI / 2);
     this.coneMaterial = new THREE.MeshBasicMaterial({ transparent: true, opacity: 0.22, side: THREE.DoubleSide, depthWrite: false });
     this.cone = new THREE.Mesh(geometry, this.coneMaterial);
-    const h = 0.35 * dims.legLength;
-    this.cone.scale.set(mu * h, mu * h, h);
+    this.coneHeight = 0.35 * dims.legLength;
     scene.add(this.cone);
     this.forceScale = 1.5 * dims.legLength;  // the robot's weight: an arrow of 1.5 leg lengths
     this.headLength = 0.12 * dims.legLength;
     this.mode = 'open';
   }
 
-  /// contact point (world), force [N], ground normal (unit), mode, weight [N].
-  set(point, force, normal, mode, weight) {
+  /// contact point (world), force [N], ground normal (unit), mode, weight [N], Coulomb coefficient.
+  set(point, force, normal, mode, weight, mu) {
     const f = vector(force);
     const length = (f.length() / weight) * this.forceScale;
     this.arrow.visible = length > 2e-3;
@@ -172,6 +171,8 @@ class ContactFigure {
     this.arrow.setColor(MODE_COLORS[mode]);
     this.cone.visible = mode !== 'open';
     this.cone.position.copy(point);
+    this.cone.scale.set(mu * this.coneHeight, mu * this.coneHeight, this.coneHeight);
+    this.mu = mu;
     this.cone.quaternion.setFromUnitVectors(Z, vector(normal).normalize());
     this.coneMaterial.color.set(MODE_COLORS[mode]);
     this.mode = mode;
@@ -187,6 +188,8 @@ class ContactFigure {
       arrowVisible: this.arrow.visible,
       coneVisible: this.cone.visible,
       coneAxis: ((a) => [a.x, a.y, a.z])(Z.clone().applyQuaternion(this.cone.quaternion)),
+      coneSlope: this.cone.scale.x / this.cone.scale.z,  // the cone's mu
+      mu: this.mu,
     };
   }
 }
@@ -218,7 +221,7 @@ export class Viewer {
       const color = GHOST_COLORS[i % GHOST_COLORS.length];
       return new RobotFigure(this.scene, plan.robot, dims, { base: color, link: color, contact: color }, 0.3);
     });
-    this.contacts = plan.robot.contacts.map(() => new ContactFigure(this.scene, dims, plan.mu));
+    this.contacts = plan.robot.contacts.map(() => new ContactFigure(this.scene, dims));
     this.modes = plan.robot.contacts.map((_, c) => derive.contactModes(plan, c));
 
     const marker = (color, radius) => {
@@ -350,7 +353,8 @@ export class Viewer {
     this.contacts.forEach((contact, c) => {
       const normal = vector(plan.contact_normals[n][c]);
       const point = vector(plan.contact_positions[n + 1][c]).addScaledVector(normal, -plan.robot.contacts[c].radius);
-      contact.set(point, plan.contact_forces[n][c], plan.contact_normals[n][c], this.modes[c][n], this.weight);
+      const mu = plan.friction ? plan.friction[n][c] : plan.mu;
+      contact.set(point, plan.contact_forces[n][c], plan.contact_normals[n][c], this.modes[c][n], this.weight, mu);
     });
     const com = vector(plan.com_positions[k]);
     this.com.position.copy(com);
