@@ -145,20 +145,12 @@ class ScenarioParser {
 
   /// A world coordinate [m] within kMaxDistanceInRobotSizes robot sizes of the origin.
   double distance(const YAML::Node& n, const std::string& key) const {
-    const double x = y_.number(n, key), limit = kMaxDistanceInRobotSizes * size_;
-    if (!(std::abs(x) <= limit))
-      y_.fail(key, "at most " + formatNumber(limit) + " m from the origin" + sizes(kMaxDistanceInRobotSizes) + " (got " +
-                       formatNumber(x) + ")");
-    return x;
+    return y_.bounded(n, key, kMaxDistanceInRobotSizes * size_, "m from the origin" + sizes(kMaxDistanceInRobotSizes));
   }
 
   /// A 3-vector whose entries are each at most `limit` in magnitude (`what`: its unit and origin).
   Eigen::Vector3d bounded(const YAML::Node& n, const std::string& key, double limit, const std::string& what) const {
-    const Eigen::Vector3d v = y_.numbers(n, key, 3);
-    for (int i = 0; i < 3; ++i)
-      if (!(std::abs(v[i]) <= limit))
-        y_.fail(indexKey(key, i), "at most " + formatNumber(limit) + " " + what + " (got " + formatNumber(v[i]) + ")");
-    return v;
+    return y_.bounded(n, key, 3, limit, what);
   }
 
   static Eigen::Quaterniond yawRotation(double degrees) {

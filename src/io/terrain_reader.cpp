@@ -170,18 +170,11 @@ class TerrainParser {
   }
 
   double coordinate(const YAML::Node& n, const std::string& key) const {
-    const double x = y_.number(n, key);
-    if (!(std::abs(x) <= c_.maxDistance))
-      y_.fail(key, "at most " + formatNumber(c_.maxDistance) + " m in magnitude (got " + formatNumber(x) + ")");
-    return x;
+    return y_.bounded(n, key, c_.maxDistance, "m in magnitude");
   }
   template <int N>
   Eigen::Matrix<double, N, 1> coordinates(const YAML::Node& n, const std::string& key) const {
-    const Eigen::VectorXd v = y_.numbers(n, key, N);
-    for (int i = 0; i < N; ++i)
-      if (!(std::abs(v[i]) <= c_.maxDistance))
-        y_.fail(indexKey(key, i), "at most " + formatNumber(c_.maxDistance) + " m in magnitude (got " + formatNumber(v[i]) + ")");
-    return v;
+    return y_.bounded(n, key, N, c_.maxDistance, "m in magnitude");
   }
   template <int N>
   Eigen::Matrix<double, N, 1> sizes(const YAML::Node& n, const std::string& key) const {

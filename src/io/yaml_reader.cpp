@@ -135,6 +135,21 @@ double YamlReader::inRange(const YAML::Node& node, const std::string& key, doubl
   return x;
 }
 
+double YamlReader::bounded(const YAML::Node& node, const std::string& key, double limit, const std::string& what) const {
+  const double x = number(node, key);
+  if (!(std::abs(x) <= limit)) fail(key, "at most " + formatNumber(limit) + " " + what + " (got " + formatNumber(x) + ")");
+  return x;
+}
+
+Eigen::VectorXd YamlReader::bounded(const YAML::Node& node, const std::string& key, int n, double limit,
+                                    const std::string& what) const {
+  const Eigen::VectorXd v = numbers(node, key, n);
+  for (int i = 0; i < n; ++i)
+    if (!(std::abs(v[i]) <= limit))
+      fail(indexKey(key, i), "at most " + formatNumber(limit) + " " + what + " (got " + formatNumber(v[i]) + ")");
+  return v;
+}
+
 int YamlReader::integer(const YAML::Node& node, const std::string& key, int lo, int hi) const {
   long long x = 0;
   if (!node.IsScalar() || !YAML::convert<long long>::decode(node, x) || x < lo || x > hi)

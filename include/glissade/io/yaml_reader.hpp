@@ -72,6 +72,12 @@ class YamlReader {
   std::string name(const YAML::Node& node, const std::string& key) const;
   /// A list of exactly n numbers.
   Eigen::VectorXd numbers(const YAML::Node& node, const std::string& key, int n) const;
+  /// A number of magnitude at most `limit`, else "at most <limit> <what> (got x)" at `key`, with
+  /// `what` its unit and what it is measured from (e.g. "m from the origin").
+  double bounded(const YAML::Node& node, const std::string& key, double limit, const std::string& what) const;
+  /// A list of exactly n such numbers (a failure names the entry: key[i]).
+  Eigen::VectorXd bounded(const YAML::Node& node, const std::string& key, int n, double limit,
+                          const std::string& what) const;
 
   /// " (got ...)" describing a node, with its line when known.
   static std::string found(const YAML::Node& n);
