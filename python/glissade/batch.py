@@ -20,7 +20,9 @@ Dataset layout (Zarr v2, a directory):
     runs/<key>/.zattrs           parameters, status, reason, metrics, solver summary
     runs/<key>/plan/<array>      time (N+1,), q (N+1, nq), v (N+1, nv), u and control (N, nu),
                                  contact_positions (N+1, nc, 3), contact_forces, contact_velocities,
-                                 contact_normals (N, nc, 3), gaps (N, nc), contact_modes (N, nc) int8
+                                 contact_normals (N, nc, 3), gaps (N, nc), friction (N, nc) (each
+                                 contact's Coulomb coefficient; absent in datasets of earlier
+                                 versions), contact_modes (N, nc) int8
     runs/<key>/history/          statistics (I, fields; names in its attributes): the solver statistics
                                  per iteration; cost_parts (I, terms)
     runs/<key>/replay/<array>    (replayed runs) the executed time, q, v
@@ -50,7 +52,7 @@ __all__ = ["Run", "grid", "sweep_runs", "run_key", "execute_run", "run_batch", "
 FORMAT = 1
 MODE_CODES = {"open": 0, "stick": 1, "slip": 2}  # contact_modes: the plan's modes as int8
 _PLAN_ARRAYS = ("q", "v", "u", "control", "contact_positions", "contact_forces", "contact_velocities",
-                "contact_normals", "gaps")
+                "contact_normals", "gaps", "friction")
 
 
 @dataclass(frozen=True)
@@ -274,6 +276,8 @@ class StoredRun:
                      "contact_velocities": (("step", "contact", "xyz"), p["contact_velocities"]),
                      "contact_normals": (("step", "contact", "xyz"), p["contact_normals"]),
                      "gaps": (("step", "contact"), p["gaps"]), "contact_modes": (("step", "contact"), p["contact_modes"])}
+        if "friction" in p:
+            variables["friction"] = (("step", "contact"), p["friction"])
         coords = {"knot": p["time"], "step": p["time"][:-1]}
         attrs = {k: json.dumps(v) if isinstance(v, (dict, list)) else v for k, v in self.attrs.items() if v is not None}
         return xarray.Dataset(variables, coords=coords, attrs=attrs)

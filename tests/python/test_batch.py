@@ -37,7 +37,8 @@ def reference(run):
 
 def assert_entry_matches(stored, outcome):
     plan = outcome.plan
-    for name in ("q", "v", "u", "control", "contact_positions", "contact_forces", "contact_velocities", "gaps"):
+    for name in ("q", "v", "u", "control", "contact_positions", "contact_forces", "contact_velocities", "gaps",
+                 "friction"):
         assert np.array_equal(stored.plan[name], getattr(plan, name)), name
     modes = np.array([[batch.MODE_CODES[m] for m in step] for step in plan.modes])
     assert np.array_equal(stored.plan["contact_modes"], modes)
@@ -134,6 +135,7 @@ def test_local_cluster_stores_failures_with_their_reason(tmp_path):
     assert list(table["horizon"]) == [0.3] * 4 and table["replay_completed"][result.keys[3]]
     ds = good.to_xarray()
     assert ds["q"].shape == (31, 19) and ds.attrs["status"] == "ok"
+    assert ds["friction"].dims == ("step", "contact") and ds["friction"].shape == (30, 4)
     assert os.listdir(path / ".staging") == []
 
 
