@@ -82,11 +82,9 @@ void multiply(Kernel kernel, View C, ConstView D, double s, const ConstView* X, 
 
 void multiplyTransposed(Kernel kernel, View C, ConstView D, double s, const ConstView* X, const ConstView* Y,
                         int count, Triangle triangle) {
-#if defined(GLISSADE_AVX512_KERNELS)
-  if (kernel == Kernel::Avx512) return avx512::multiplyTransposed(C, D, s, X, Y, count, triangle);
-#endif
 #if defined(GLISSADE_AVX2_KERNELS)
-  if (kernel == Kernel::Avx2) return avx2::multiplyTransposed(C, D, s, X, Y, count, triangle);
+  // Kernel::Avx512 too: its dot products sum their lanes as on a machine without AVX-512 (header).
+  if (kernel != Kernel::Eigen) return avx2::multiplyTransposed(C, D, s, X, Y, count, triangle);
 #endif
   multiplyEigen<true>(C, D, s, X, Y, count, triangle);
 }

@@ -12,11 +12,15 @@
 // copyLowerToUpper then makes C exactly symmetric.
 //
 // Kernels: Kernel::Eigen (Eigen's products, any CPU), Kernel::Avx2 (AVX2/FMA, register blocks of
-// 12 x 4 and 4 x 3) and Kernel::Avx512 (AVX-512F, 24 x 8 and 4 x 4; an unavailable kernel runs
-// as Kernel::Eigen), the last two in their own
+// 12 x 4 and 4 x 3) and Kernel::Avx512 (AVX-512F multiply, 24 x 8 blocks; an unavailable kernel
+// runs as Kernel::Eigen), the last two in their own
 // files (dense_products_avx2.cpp, dense_products_avx512.cpp), compiled where the build has the
 // instructions (CMakeLists.txt). buildKernel() is the widest one the build has; the kernels sum in
-// a fixed order, so a build's results are the same on every run and thread count. Entries of C
+// a fixed order, so a build's results are the same on every run and thread count. Avx2 and Avx512
+// give the same bits: multiply accumulates each entry of C over the depth in the same order
+// whatever the vector width (lanes are different entries), and multiplyTransposed, whose lanes
+// split the depth, runs the AVX2 kernel for both. So a plan is the same on a machine with
+// AVX-512 as on one with AVX2/FMA only. Entries of C
 // outside its rows and columns are never written; C must not overlap X or Y (it may be D).
 // Allocation-free.
 namespace glissade::dense {
@@ -57,7 +61,8 @@ void multiplyTransposed(Kernel kernel, View C, ConstView D, double s, const Cons
                         int count, Triangle triangle);
 
 // The vector kernels behind the two products (dense_products_avx2.cpp, dense_products_avx512.cpp),
-// defined only in builds that have them (kernelAvailable); the AVX2 transpose serves both.
+// defined only in builds that have them (kernelAvailable); the AVX2 transpose and transposed
+// product serve both.
 namespace avx2 {
 void multiply(View C, ConstView D, double s, const ConstView* X, const ConstView* Y, int count, Triangle triangle);
 void multiplyTransposed(View C, ConstView D, double s, const ConstView* X, const ConstView* Y, int count,
@@ -66,8 +71,6 @@ void transpose(View dst, ConstView src);
 }  // namespace avx2
 namespace avx512 {
 void multiply(View C, ConstView D, double s, const ConstView* X, const ConstView* Y, int count, Triangle triangle);
-void multiplyTransposed(View C, ConstView D, double s, const ConstView* X, const ConstView* Y, int count,
-                        Triangle triangle);
 }  // namespace avx512
 
 /// dst = src^T (dst.rows == src.cols, dst.cols == src.rows; no overlap).

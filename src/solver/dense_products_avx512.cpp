@@ -14,8 +14,6 @@ struct Avx512 {
   // Multiply: 3 x 8 accumulators (24 x 8 entries of C) of the 32 registers.
   static constexpr int kBlockVectors = 3;
   static constexpr int kBlockColumns = 8;
-  // Dot products: 4 x 4 accumulators, 4 loads of Y and one of X.
-  static constexpr int kDotColumns = 4;
 
   static Vec zero() { return _mm512_setzero_pd(); }
   static Vec load(const double* p) { return _mm512_loadu_pd(p); }
@@ -24,13 +22,6 @@ struct Avx512 {
   static Vec broadcast(double x) { return _mm512_set1_pd(x); }
   static Vec fma(Vec a, Vec b, Vec c) { return _mm512_fmadd_pd(a, b, c); }
   static Mask mask(int n) { return static_cast<Mask>((1u << n) - 1u); }
-  // Lanes 0..3 plus lanes 4..7. (The masked extraction names its fill: GCC 12 warns of the
-  // undefined fill of the plain one, which _mm512_castpd512_pd256 also expands to.)
-  static __m256d half(Vec a) {
-    const __m256d none = _mm256_setzero_pd();
-    return _mm256_add_pd(_mm512_mask_extractf64x4_pd(none, 0xF, a, 0), _mm512_mask_extractf64x4_pd(none, 0xF, a, 1));
-  }
-  static __m256d sum4(Vec a0, Vec a1, Vec a2, Vec a3) { return sumLanes(half(a0), half(a1), half(a2), half(a3)); }
 };
 
 }  // namespace
@@ -39,11 +30,6 @@ namespace avx512 {
 
 void multiply(View C, ConstView D, double s, const ConstView* X, const ConstView* Y, int count, Triangle triangle) {
   multiplyWith<Avx512>(C, D, s, X, Y, count, triangle);
-}
-
-void multiplyTransposed(View C, ConstView D, double s, const ConstView* X, const ConstView* Y, int count,
-                        Triangle triangle) {
-  multiplyTransposedWith<Avx512>(C, D, s, X, Y, count, triangle);
 }
 
 }  // namespace avx512

@@ -5,11 +5,14 @@
 // AVX-512 file's copies never stand in for the AVX2 ones at link time.
 //
 // multiplyWith and multiplyTransposedWith are the two products; transposeBlocks (plain AVX2) is
-// the AVX2 file's transpose, which the AVX-512 kernel uses too. T provides: Vec, Mask, kWidth (lanes), kBlockVectors and kBlockColumns (the multiply kernel's
-// register block: kBlockVectors * kWidth rows by kBlockColumns columns), kDotColumns (the
-// transposed kernel's block: 4 rows by kDotColumns columns); zero(), load(p), load(p, mask),
-// store(p, v, mask), broadcast(x), fma(a, b, c) (a b + c, one rounding), mask(n) (the first n
-// lanes, 1 <= n <= kWidth) and sum4(a0, a1, a2, a3) (the four sums of lanes, as one __m256d).
+// the AVX2 file's transpose. The AVX-512 file instantiates multiplyWith only: the transposed
+// product's lanes split the depth, so a wider vector would sum in another order, and the AVX-512
+// build runs the AVX2 one (dense_products.hpp). T provides: Vec, Mask, kWidth (lanes),
+// kBlockVectors and kBlockColumns (the multiply kernel's register block: kBlockVectors * kWidth
+// rows by kBlockColumns columns); zero(), load(p), load(p, mask), store(p, v, mask),
+// broadcast(x), fma(a, b, c) (a b + c, one rounding), mask(n) (the first n lanes, 1 <= n <=
+// kWidth); and for multiplyTransposedWith kDotColumns (its block: 4 rows by kDotColumns columns)
+// and sum4(a0, a1, a2, a3) (the four sums of lanes, as one __m256d).
 #include <immintrin.h>
 
 #include "dense_products.hpp"

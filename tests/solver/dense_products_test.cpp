@@ -162,6 +162,43 @@ TEST(DenseProducts, LowerTriangleThenMirrorIsTheSymmetricProduct) {
         }
 }
 
+// The AVX-512 kernels give the AVX2 kernels' bits (dense_products.hpp), full and lower-triangle,
+// with and without D, so a plan does not depend on whether the machine has AVX-512.
+TEST(DenseProducts, Avx512GivesTheBitsOfAvx2) {
+  if (!kernelAvailable(Kernel::Avx512) || !kernelAvailable(Kernel::Avx2))
+    GTEST_SKIP() << "this build has no AVX-512 kernels (the machine or the compiler lacks AVX-512F)";
+  std::mt19937 rng(11);
+  int cases = 0;
+  for (int m : kSizes)
+    for (int n : kSizes)
+      for (int terms : {1, 2})
+        for (const Triangle triangle : {Triangle::Full, Triangle::Lower}) {
+          if (triangle == Triangle::Lower && m != n) continue;
+          const int k1 = (m * 7 + n) % 45 + 1, k2 = terms == 2 ? (m + 2 * n) % 17 + 1 : 0;
+          const bool withD = (m + n) % 2 == 1;
+          const Padded X1(m, k1, 1, rng), Y1(k1, n, 2, rng), X2(m, k2, 3, rng), Y2(k2, n, 1, rng), D(m, n, 1, rng);
+          const Padded X1t(k1, m, 2, rng), X2t(k2, m, 1, rng);
+          const ConstView X[] = {X1.constView(), X2.constView()}, Xt[] = {X1t.constView(), X2t.constView()},
+                          Y[] = {Y1.constView(), Y2.constView()};
+          const ConstView d = withD ? D.constView() : ConstView{};
+          for (const bool transposed : {false, true}) {
+            Padded a(m, n, 2, rng), b(m, n, 2, rng);
+            b.buffer = a.buffer;
+            for (const auto& [kernel, C] : {std::pair<Kernel, Padded*>{Kernel::Avx2, &a}, {Kernel::Avx512, &b}}) {
+              if (transposed)
+                multiplyTransposed(kernel, C->view(), d, -0.75, Xt, Y, terms, triangle);
+              else
+                multiply(kernel, C->view(), d, -0.75, X, Y, terms, triangle);
+              if (triangle == Triangle::Lower) copyLowerToUpper(C->view());
+            }
+            ASSERT_EQ(a.buffer, b.buffer) << (transposed ? "multiplyTransposed" : "multiply") << " m " << m << " n " << n
+                                          << " depths " << k1 << ", " << k2;
+            ++cases;
+          }
+        }
+  EXPECT_GT(cases, 400);
+}
+
 // A build on an x86-64 machine with AVX2 has the vector kernels (the build's own CPU check
 // guarantees they run here).
 TEST(DenseProducts, VectorKernelsMatchTheBuild) {
