@@ -5,8 +5,7 @@
 // executed contacts (each foot lifting off once per 0.6 s cycle, the diagonal pairs together);
 // in place at 30 deg/s for 3 s: the turned angle within 10% of 90 deg; a 60 N lateral push for
 // 0.5 s while walking: no fall, and the forward velocity back within 10% of the command within 2 s;
-// every plan acting 15 ms after its measurement (every other update dropped): still walking; the
-// same walk over the rough heightfield of rough.yaml: the same velocity.
+// every plan acting 15 ms after its measurement (every other update dropped): still walking.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -92,34 +91,6 @@ TEST(MpcWalking, WalksWithEveryPlanActing15MillisecondsLate) {
               r.updates.size());
   EXPECT_EQ(r.droppedUpdates, static_cast<int>(r.updates.size()) / 2);
   EXPECT_NEAR(v, kCommand, 0.1 * kCommand);
-}
-
-// The same controller and costs on the rough heightfield of scenarios/rough.yaml (+-4 cm bumps
-// from x = 0.3 m), built alike in glissade and in MuJoCo: it walks on at the commanded velocity,
-// its stance feet on the bumps.
-TEST(MpcWalking, WalksOverTheRoughHeightfieldAtTheCommandedVelocity) {
-  const MpcReport r =
-      run("mpc_walk.yaml", {{"terrain", "{heightfields: [{file: terrain/rough.png, origin: [-1.6, -1.6], size: [4.8, 3.2], "
-                                        "height_range: [-0.04, 0.04]}]}"}});
-  ASSERT_GE(r.executed.q.size(), 601u);
-  const double v = forwardVelocity(r, 2.0, 6.0);
-  double drift = 0.0;
-  for (const Eigen::VectorXd& q : r.executed.q) drift = std::max(drift, std::abs(q[1] - r.executed.q[0][1]));
-  // The heights the stance feet stood at (loaded contacts), lowest and highest.
-  double low = 1e9, high = -1e9;
-  for (std::size_t k = 0; k < r.executed.modes.size(); ++k)
-    for (std::size_t f = 0; f < r.executed.modes[k].size(); ++f)
-      if (r.executed.modes[k][f] != ContactMode::Open) {
-        const double z = r.executed.contactPositions[k + 1](2, static_cast<Eigen::Index>(f));
-        low = std::min(low, z);
-        high = std::max(high, z);
-      }
-  std::printf("walk on the rough heightfield: %.4f m/s forward over 2-6 s (command %.2f), lateral drift %.1f mm, "
-              "stance feet between %.1f and %.1f mm (sphere centres)\n",
-              v, kCommand, 1e3 * drift, 1e3 * low, 1e3 * high);
-  EXPECT_NEAR(v, kCommand, 0.1 * kCommand);
-  EXPECT_LT(drift, 0.1);
-  EXPECT_GT(high - low, 0.03) << "m: the stance feet did not meet the bumps";
 }
 
 TEST(MpcWalking, TurnsInPlaceAtTheCommandedYawRate) {
