@@ -23,6 +23,9 @@ TEST(Gaits, HintedTrotLiftsEveryFootTwiceInDiagonalPairsAndReachesItsTarget) {
   const Scenario s = testing::shippedScenario("hinted_trot");
   const OptimizationOutcome o = optimizeScenario(s);
   ASSERT_TRUE(converged(o.status)) << toString(o.status);
+  // Issue 19: the four scenarios that stalled in the build the issue was filed on end converged
+  // at that build's final cost or below (1e-6 relative; docs/solver.md).
+  EXPECT_LE(o.finalCost, 695.9012604 * (1.0 + 1e-6));
   const Model& m = *s.model;
   const PlanMetrics& metrics = o.metrics;
   const double target = testing::stateReference(s.costs.terminal, "goal")[0] - s.x0[0];
@@ -46,6 +49,9 @@ TEST(Gaits, EmergingGaitReachesHalfAMetreAndBreaksContactWithoutHints) {
   ASSERT_FALSE(testing::hasTimeWindows(s.costs.running));  // no time-dependent terms
   const OptimizationOutcome o = optimizeScenario(s);
   ASSERT_TRUE(converged(o.status)) << toString(o.status);
+  // Issue 19: the four scenarios that stalled in the build the issue was filed on end converged
+  // at that build's final cost or below (1e-6 relative; docs/solver.md).
+  EXPECT_LE(o.finalCost, 141.5015098 * (1.0 + 1e-6));
   EXPECT_LT(relativeError(o.metrics.baseDisplacement.x(), 0.5), 0.03) << o.metrics.baseDisplacement.transpose();
   int feetBreakingContact = 0;  // open (< 1% of the weight) with a gap above 5 mm
   for (int f = 0; f < s.model->ncontacts(); ++f) feetBreakingContact += o.metrics.liftOffCount[f] > 0;

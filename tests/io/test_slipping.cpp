@@ -38,6 +38,9 @@ TEST(Slipping, LockedHaaArcNeedsLoadedFeetToSlide) {
   for (const std::string& j : m.jointNames()) EXPECT_EQ(j.find("HAA"), std::string::npos) << j;
   const OptimizationOutcome o = optimizeScenario(s);
   ASSERT_TRUE(converged(o.status)) << toString(o.status);
+  // Issue 19: the four scenarios that stalled in the build the issue was filed on end converged
+  // at that build's final cost or below (1e-6 relative; docs/solver.md).
+  EXPECT_LE(o.finalCost, 97.90856718 * (1.0 + 1e-6));
   const Vec3 target = testing::stateReference(s.costs.terminal, "goal").head<3>() - s.x0.head<3>();
   const Vec3& d = o.metrics.baseDisplacement;
   EXPECT_LT(relativeError(d.x(), target.x()), 0.10) << d.transpose();
@@ -60,6 +63,9 @@ TEST(Slipping, SkatingOnLowFrictionSlidesTheLoadedFeet) {
   ASSERT_FALSE(testing::hasTimeWindows(s.costs.running));  // no gait hints
   const OptimizationOutcome o = optimizeScenario(s);
   ASSERT_TRUE(converged(o.status)) << toString(o.status);
+  // Issue 19: the four scenarios that stalled in the build the issue was filed on end converged
+  // at that build's final cost or below (1e-6 relative; docs/solver.md).
+  EXPECT_LE(o.finalCost, 269.7795627 * (1.0 + 1e-6));
   const double target = testing::stateReference(s.costs.terminal, "goal")[0] - s.x0[0];
   EXPECT_LT(relativeError(o.metrics.baseDisplacement.x(), target), 0.05) << o.metrics.baseDisplacement.transpose();
   ASSERT_GT(o.metrics.loadedFootSteps, 0);
