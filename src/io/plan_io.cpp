@@ -325,7 +325,7 @@ std::shared_ptr<const Ground> groundFromJson(const PlanReader& r, const json& j)
   for (std::size_t i = 0; i < patches.size(); ++i) {
     const std::string k = indexKey("ground.patches", i);
     geometry.patches.push_back({vector(patches[i], k + ".min", "min", 2), vector(patches[i], k + ".max", "max", 2),
-                                r.inRange(patches[i], k + ".mu", "mu", 1e-3, 10.0)});
+                                r.inRange(patches[i], k + ".mu", "mu", kMinFriction, kMaxFriction)});
   }
   try {
     return std::make_shared<const Terrain>(std::move(geometry));
@@ -349,7 +349,7 @@ LoadedPlan readPlanJson(const std::string& path) {
   Plan& p = out.plan;
   // The ranges of a scenario's dt and mu (io/scenario.cpp).
   p.dt = r.inRange(j, "dt", "dt", 1e-5, 1.0);
-  p.contact.mu = r.inRange(j, "mu", "mu", 1e-3, 10.0);
+  p.contact.mu = r.inRange(j, "mu", "mu", kMinFriction, kMaxFriction);
   if (j.contains("contact_model")) {  // absent in plans written before it was recorded: defaults
     const json& c = j.at("contact_model");
     p.contact.c1 = r.inRange(c, "contact_model.c1", "c1", -kMaxContactExponent, kMaxContactExponent);
@@ -402,8 +402,9 @@ LoadedPlan readPlanJson(const std::string& path) {
   if (j.contains("friction")) {
     p.friction = r.rows(j, "friction", N, nc);
     for (std::size_t n = 0; n < N; ++n)
-      if (!(p.friction[n].array() >= 1e-3).all() || !(p.friction[n].array() <= 10.0).all())
-        r.fail(indexKey("friction", n), "friction coefficients in [0.001, 10] (the range of a scenario's mu)");
+      if (!(p.friction[n].array() >= kMinFriction).all() || !(p.friction[n].array() <= kMaxFriction).all())
+        r.fail(indexKey("friction", n), "friction coefficients in [" + formatNumber(kMinFriction) + ", " +
+                                            formatNumber(kMaxFriction) + "] (the range of a scenario's mu)");
   } else if (!p.contact.ground->geometry().patches.empty()) {
     r.fail("friction", "each contact's friction coefficient per step (missing; a plan on a ground with friction "
                        "patches records them)");

@@ -46,7 +46,7 @@ class ScenarioParser {
       y_.fail("horizon", "at most " + std::to_string(kMaxKnots) + " time steps (got " + formatNumber(steps) + " of dt " +
                              formatNumber(s.stepper.dt) + " s)");
     s.knots = static_cast<int>(steps);
-    s.stepper.contact.mu = root_["mu"] ? y_.inRange(root_["mu"], "mu", 1e-3, 10.0) : 0.7;
+    s.stepper.contact.mu = root_["mu"] ? y_.inRange(root_["mu"], "mu", kMinFriction, kMaxFriction) : 0.7;
     if (root_["contact"]) parseContact(root_["contact"], s.stepper.contact);
     if (root_["terrain"]) {
       if (root_["contact"] && root_["contact"]["ground_height"])

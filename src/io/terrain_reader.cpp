@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "glissade/io/input_error.hpp"
+#include "glissade/io/scenario.hpp"
 
 namespace glissade {
 
@@ -261,7 +262,7 @@ class TerrainParser {
     p.min = coordinates<2>(y_.required(n, key, "min"), joinKey(key, "min"));
     p.max = coordinates<2>(y_.required(n, key, "max"), joinKey(key, "max"));
     if (!(p.min.array() <= p.max.array()).all()) y_.fail(joinKey(key, "max"), "a corner at or beyond min in x and y");
-    p.mu = y_.inRange(y_.required(n, key, "mu"), joinKey(key, "mu"), 1e-3, 10.0);
+    p.mu = y_.inRange(y_.required(n, key, "mu"), joinKey(key, "mu"), kMinFriction, kMaxFriction);
     return p;
   }
 

@@ -123,6 +123,8 @@ inline constexpr double kMaxYawDegrees = 360.0;           ///< [deg] |initial_st
 inline constexpr double kJointLimitTolerance = 1e-6;      ///< [rad or m] initial_state.joints lie within the
                                                           ///< robot's position limits widened by this;
                                                           ///< initial_state.joint_velocities within its velocity limits
+inline constexpr double kMinFriction = 1e-3;              ///< Coulomb coefficients (mu, terrain patches' mu,
+inline constexpr double kMaxFriction = 10.0;              ///< plans' friction) lie in [1e-3, 10]
 inline constexpr double kMaxContactExponent = 50.0;       ///< |contact.c1| (eq. (2): exp(50) ~ 5e21 already
                                                           ///< spans the correction from contact to flight)
 inline constexpr double kMaxContactSharpness = 1e6;       ///< contact.c2 <= 1e6 / L [1/m] (the switch of eq. (2)
