@@ -30,13 +30,35 @@ std::vector<std::string> shippedScenarios() {
   return out;
 }
 
-/// Writes a scenario next to the shipped ones' robot path convention and returns its path.
-std::string writeScenario(const std::string& name, const std::string& body) {
+/// Writes a scenario for `robot` (default the shipped ANYmal) and returns its path.
+std::string writeScenario(const std::string& name, const std::string& body,
+                          const std::string& robot = kSource + "/models/anymal/anymal.yaml") {
   const fs::path dir = fs::temp_directory_path() / "glissade_scenario_test";
   fs::create_directories(dir);
   const fs::path file = dir / (name + ".yaml");
-  std::ofstream(file) << "robot: " << kSource << "/models/anymal/anymal.yaml\n" << body;
+  std::ofstream(file) << "robot: " << robot << "\n" << body;
   return file.string();
+}
+
+/// A number as YAML text that reads back to the same double.
+std::string exactNumber(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
+}
+
+/// The cost parts of knot 0 and the terminal cost of `scenario` at its initial state with every
+/// velocity 0.2 and every control `control`.
+Eigen::VectorXd costPartsAtAMovingState(const Scenario& scenario, double control) {
+  const StageProblem problem = scenarioProblem(scenario);
+  auto ws = problem.createWorkspace();
+  Eigen::VectorXd x = scenario.x0;
+  x.tail(scenario.model->nv()).setConstant(0.2);
+  Eigen::VectorXd next(x.size()), out = Eigen::VectorXd::Zero(problem.costPartCount());
+  double cost = 0.0;
+  EXPECT_TRUE(problem.step(0, x, Eigen::VectorXd::Constant(scenario.model->nu(), control), *ws, next, cost, out));
+  EXPECT_TRUE(problem.terminalCost(x, *ws, cost, out));
+  return out;
 }
 
 void expectInputError(const std::string& file, const std::string& key, const std::string& expectation,
@@ -101,31 +123,16 @@ TEST(Scenario, LengthsInLegLengths) {
   EXPECT_EQ(gl.segment<4>(3), gm.segment<4>(3));  // the yaw is an angle
   // The same file in metres with every length times the leg length gives the same cost parts
   // on a moving state: heights, clearances and commanded velocities are scaled too.
-  const auto num = [](double v) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.17g", v);
-    return std::string(text);
-  };
-  const std::string legs = num(leg);
+  const std::string legs = exactNumber(leg);
   const std::string scaledBody =
-      "horizon: 1.0\ncosts:\n  goal:\n    base_displacement: [" + legs + ", " + num(0.5 * leg) +
+      "horizon: 1.0\ncosts:\n  goal:\n    base_displacement: [" + legs + ", " + exactNumber(0.5 * leg) +
       ", 0]\n    base_yaw: 90\n    weights: {base_position: [7, 7, 7]}\n"
-      "  foot_heights: [{foot: LF, height: " + num(0.2 * leg) + ", weight: 3}]\n"
-      "  foot_clearance: {clearance: " + num(0.1 * leg) + ", weight: 2}\n"
-      "  base_velocity: {linear: [" + num(0.5 * leg) + ", 0, 0], weights: {linear: [1, 1, 1]}}\n";
+      "  foot_heights: [{foot: LF, height: " + exactNumber(0.2 * leg) + ", weight: 3}]\n"
+      "  foot_clearance: {clearance: " + exactNumber(0.1 * leg) + ", weight: 2}\n"
+      "  base_velocity: {linear: [" + exactNumber(0.5 * leg) + ", 0, 0], weights: {linear: [1, 1, 1]}}\n";
   const Scenario scaled = loadScenario(writeScenario("lengths_scaled_m", scaledBody));
-  const auto parts = [](const Scenario& sc) {
-    const StageProblem problem = scenarioProblem(sc);
-    auto ws = problem.createWorkspace();
-    Eigen::VectorXd x = sc.x0;
-    x.tail(sc.model->nv()).setConstant(0.2);
-    Eigen::VectorXd next(x.size()), out = Eigen::VectorXd::Zero(problem.costPartCount());
-    double cost = 0.0;
-    EXPECT_TRUE(problem.step(0, x, Eigen::VectorXd::Zero(sc.model->nu()), *ws, next, cost, out));
-    EXPECT_TRUE(problem.terminalCost(x, *ws, cost, out));
-    return out;
-  };
-  const Eigen::VectorXd pl = parts(l), ps = parts(scaled), pm = parts(m);
+  const Eigen::VectorXd pl = costPartsAtAMovingState(l, 0.0), ps = costPartsAtAMovingState(scaled, 0.0),
+                        pm = costPartsAtAMovingState(m, 0.0);
   ASSERT_EQ(pl.size(), ps.size());
   for (int i = 0; i < pl.size(); ++i) EXPECT_NEAR(pl[i], ps[i], 1e-12 * std::max(1.0, std::abs(ps[i]))) << i;
   EXPECT_GT((pl - pm).cwiseAbs().maxCoeff(), 1e-6);  // the lengths matter
@@ -141,12 +148,7 @@ TEST(Scenario, LengthsInLegLengths) {
 // forces, L sqrt(g L) for the clearance residual, 1 for angles. On ANYmal and on a test leg with
 // revolute and prismatic joints (joint `slide`).
 TEST(Scenario, WeightsInRobotUnits) {
-  const auto num = [](double v) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.17g", v);
-    return std::string(text);
-  };
-  const auto triple = [&](double v) { return "[" + num(v) + ", " + num(v) + ", " + num(v) + "]"; };
+  const auto triple = [&](double v) { return "[" + exactNumber(v) + ", " + exactNumber(v) + ", " + exactNumber(v) + "]"; };
   struct Robot {
     std::string file, contact;
     std::vector<std::string> prismatic;  // joints whose units are lengths and forces
@@ -160,8 +162,8 @@ TEST(Scenario, WeightsInRobotUnits) {
     const double V = std::sqrt(g * L), W = std::sqrt(g / L), T = m * g * L, F = m * g;
     // Per-joint values: one for every revolute joint ('*'), one for each prismatic joint.
     const auto joints = [&](double revolute, double prismatic) {
-      std::string out = "{'*': " + num(revolute);
-      for (const std::string& j : robot.prismatic) out += ", " + j + ": " + num(prismatic);
+      std::string out = "{'*': " + exactNumber(revolute);
+      for (const std::string& j : robot.prismatic) out += ", " + j + ": " + exactNumber(prismatic);
       return out + "}";
     };
     // The cost section with each weight w divided by the square of the unit its residual has
@@ -178,34 +180,21 @@ TEST(Scenario, WeightsInRobotUnits) {
              ", base_linear_velocity: " + triple(per(23, V)) + "}\n"
              "  references: [{name: r, windows: [[0, 1]], weights: {base_angular_velocity: " + triple(per(29, W)) +
              "}}]\n"
-             "  foot_heights: [{contact: " + c + ", height: 0.2, weight: " + num(per(31, L)) + "}]\n"
+             "  foot_heights: [{contact: " + c + ", height: 0.2, weight: " + exactNumber(per(31, L)) + "}]\n"
              "  joint_limits: {weight: 37, margin: 100}\n"
-             "  torque_limits: {weight: " + num(per(41, T)) + ", fraction: 0.001}\n"
+             "  torque_limits: {weight: " + exactNumber(per(41, T)) + ", fraction: 0.001}\n"
              "  base_velocity: {linear: [0.5, 0, 0], angular: [0, 0, 1], weights: {linear: " + triple(per(43, V)) +
              ", angular: " + triple(per(47, W)) + "}}\n"
-             "  foot_clearance: {clearance: 0.3, weight: " + num(per(53, L * V)) + "}\n";
+             "  foot_clearance: {clearance: 0.3, weight: " + exactNumber(per(53, L * V)) + "}\n";
     };
     const auto load = [&](const std::string& name, const std::string& text) {
-      const fs::path file = fs::temp_directory_path() / "glissade_scenario_test" / (name + ".yaml");
-      fs::create_directories(file.parent_path());
-      std::ofstream(file) << "robot: " << robot.file << "\n" << text;
-      return loadScenario(file.string());
+      return loadScenario(writeScenario(name, text, robot.file));
     };
     const Scenario robotUnits = load("weights_robot_units", "weight_unit: robot\n" + body(1, 1, 1, 1, 1));
     const Scenario si = load("weights_si", body(L, V, W, T, F));
     const Scenario asWritten = load("weights_as_written", "weight_unit: si\n" + body(1, 1, 1, 1, 1));
-    const auto parts = [](const Scenario& sc) {
-      const StageProblem problem = scenarioProblem(sc);
-      auto ws = problem.createWorkspace();
-      Eigen::VectorXd x = sc.x0;
-      x.tail(sc.model->nv()).setConstant(0.2);
-      Eigen::VectorXd next(x.size()), out = Eigen::VectorXd::Zero(problem.costPartCount());
-      double cost = 0.0;
-      EXPECT_TRUE(problem.step(0, x, Eigen::VectorXd::Constant(sc.model->nu(), 0.5), *ws, next, cost, out));
-      EXPECT_TRUE(problem.terminalCost(x, *ws, cost, out));
-      return out;
-    };
-    const Eigen::VectorXd pr = parts(robotUnits), ps = parts(si), pw = parts(asWritten);
+    const Eigen::VectorXd pr = costPartsAtAMovingState(robotUnits, 0.5), ps = costPartsAtAMovingState(si, 0.5),
+                          pw = costPartsAtAMovingState(asWritten, 0.5);
     ASSERT_EQ(pr.size(), ps.size());
     const StageProblem problem = scenarioProblem(si);
     for (int i = 0; i < pr.size(); ++i) {
