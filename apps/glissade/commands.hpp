@@ -13,9 +13,12 @@
 
 #include <CLI/CLI.hpp>
 
+#include "glissade/contact/ground.hpp"
 #include "glissade/io/atomic_file.hpp"
+#include "glissade/io/input_error.hpp"
 #include "glissade/io/result_files.hpp"
 #include "glissade/report/report.hpp"
+#include "glissade/sim/mjcf.hpp"
 
 namespace glissade::cli {
 
@@ -62,6 +65,13 @@ inline CLI::Validator outputFile() {
         return {};
       },
       "FILE");
+}
+
+/// The check of `--engine mujoco` (track, mpc): the ground, read from `key` of `file`, is one
+/// MuJoCo can simulate (sim/mjcf.hpp mujocoGroundProblem); an InputError saying why otherwise.
+inline void requireMujocoGround(const Ground& ground, const std::string& file, const std::string& key) {
+  if (const std::string problem = mujocoGroundProblem(ground.geometry()); !problem.empty())
+    throw InputError(file, key, "a ground MuJoCo can simulate (" + problem + "); --engine internal simulates any terrain");
 }
 
 /// Why a closed-loop run (track, mpc) failed, in words.

@@ -13,7 +13,6 @@
 #include "glissade/io/scenario.hpp"
 #include "glissade/mpc/mpc_simulation.hpp"
 #include "glissade/report/report.hpp"
-#include "glissade/sim/mjcf.hpp"
 #include "glissade/sim/mujoco_model.hpp"
 #include "overrides.hpp"
 
@@ -91,10 +90,7 @@ Command addMpc(CLI::App& app) {
             MpcRunOptions options;
             options.engine = args->engine == "internal" ? TrackingEngine::Internal : TrackingEngine::Mujoco;
             if (options.engine == TrackingEngine::Mujoco)
-              if (const std::string problem = mujocoGroundProblem(scenario.stepper.contact.ground->geometry());
-                  !problem.empty())
-                throw InputError(args->scenario, "terrain",
-                                 "a ground MuJoCo can simulate (" + problem + "); --engine internal simulates any terrain");
+              requireMujocoGround(*scenario.stepper.contact.ground, args->scenario, "terrain");
             options.duration = args->duration;
             options.threads = args->threads;
             if (!args->quiet) {

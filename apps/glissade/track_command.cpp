@@ -15,7 +15,6 @@
 #include "glissade/io/scenario.hpp"
 #include "glissade/io/yaml_reader.hpp"
 #include "glissade/model/robot_loader.hpp"
-#include "glissade/sim/mjcf.hpp"
 #include "glissade/sim/mujoco_model.hpp"
 #include "glissade/sim/tracking.hpp"
 
@@ -128,9 +127,7 @@ Command addTrack(CLI::App& app) {
               if (rate->count() > 0)
                 throw InputError("", "--rate", "no rate with --engine internal (it steps at the plan's dt)");
             } else {
-              if (const std::string problem = mujocoGroundProblem(loaded.plan.contact.ground->geometry()); !problem.empty())
-                throw InputError(args->plan, "ground",
-                                 "a ground MuJoCo can simulate (" + problem + "); --engine internal simulates any terrain");
+              requireMujocoGround(*loaded.plan.contact.ground, args->plan, "ground");
               options.rate = args->rate;
               if (!controlTicksPerStep(args->rate, loaded.plan.dt))
                 throw InputError("", "--rate", "a multiple of the plan's knot rate 1/dt = " +

@@ -1399,6 +1399,13 @@ def terrain_cases():
     add("field-range-for-text", field("h.csv", height_range=[0, 1]), "terrain.heightfields[0].height_range",
         {"h.csv": "0 0\n0 0\n"})
     add("field-base-above", field("h.csv", base=0.5), "terrain.heightfields[0].base", {"h.csv": "0 0\n0 0.1\n"})
+    # a terrain MuJoCo cannot represent (a friction patch on a slope): bad input for mpc --engine mujoco
+    slope_patch = {"planes": [{"point": [0, 0, 0], "normal": [0.6, 0, 0.8]}],
+                   "patches": [{"min": [0, 0], "max": [1, 1], "mu": 0.3}]}
+    c.append(Case(f, "patch-on-a-slope-in-mujoco-mpc", ["mpc", "{dir}/s.yaml", "--out", "{out}", "--engine", "mujoco",
+                                                        "--quiet"],
+                  {"s.yaml": document(mutated(SCENARIO, "terrain", slope_patch))},
+                  contains=["s.yaml: terrain:", "ground.planes[0] is not horizontal"], prepopulate=True))
     return c
 
 
