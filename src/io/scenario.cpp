@@ -80,13 +80,10 @@ class ScenarioParser {
     WeightUnits weightUnits;
     if (root_["weight_unit"]) {
       const std::string unit = y_.string(root_["weight_unit"], "weight_unit");
-      if (unit == "robot") {
-        if (!(model_->gravity().norm() > 0.0))
-          y_.fail("weight_unit", "si for a robot without gravity (the robot units derive from g)");
+      if (unit == "robot")
         weightUnits = WeightUnits::robot(*model_);
-      } else if (unit != "si") {
+      else if (unit != "si")
         y_.fail("weight_unit", "si or robot (got '" + unit + "')");
-      }
     }
     const CostParseContext context{y_, *model_, x0_, lengthUnit, weightUnits};
     s.costs = parseCosts(context, y_.required(root_, "", "costs"), "costs", registry_);

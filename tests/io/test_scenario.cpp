@@ -14,6 +14,7 @@
 #include "glissade/io/scenario.hpp"
 #include "glissade/io/sweep.hpp"
 #include "glissade/model/robot_loader.hpp"
+#include "random_model.hpp"
 #include "scenario_checks.hpp"
 
 namespace glissade {
@@ -224,6 +225,17 @@ TEST(Scenario, WeightsInRobotUnits) {
   }
   expectInputError(writeScenario("bad_weight_unit", "weight_unit: kg\nhorizon: 1.0\ncosts: {input: 1}\n"), "weight_unit",
                    "si or robot");
+}
+
+// Robot units derive from gravity: a model without it (built in code; robot files always have
+// it) has none, which WeightUnits::robot refuses.
+TEST(WeightUnits, NeedGravity) {
+  const Model anymal = loadRobot(kSource + "/models/anymal/anymal.yaml");
+  const WeightUnits units = WeightUnits::robot(anymal);
+  EXPECT_DOUBLE_EQ(units.torque, anymal.totalMass() * 9.81 * anymal.legLength());
+  ModelSpec spec = testing::specOf(anymal);
+  spec.gravity.setZero();
+  EXPECT_THROW(WeightUnits::robot(Model::build(std::move(spec))), std::invalid_argument);
 }
 
 TEST(Scenario, JointPatternsSetWeights) {

@@ -11,9 +11,12 @@
 #include "glissade/model/robot_loader.hpp"
 #include "glissade/sim/check_model.hpp"
 #include "glissade/sim/mjcf.hpp"
+#include "random_model.hpp"
 
 namespace glissade {
 namespace {
+
+using testing::specOf;
 
 constexpr int kRandomTrees = 24;
 constexpr int kAnymal = kRandomTrees;
@@ -21,21 +24,6 @@ constexpr int kAnymal = kRandomTrees;
 std::vector<testing::TestRobot>& robots() {
   static std::vector<testing::TestRobot> r = testing::testRobots(kRandomTrees, 13);
   return r;
-}
-
-// The spec a Model was built from (bodies are already in depth-first order).
-ModelSpec specOf(const Model& model) {
-  ModelSpec spec;
-  spec.name = model.name();
-  spec.bodies = model.bodies();
-  spec.contacts = model.contacts();
-  spec.effortLimit = model.effortLimit();
-  spec.velocityLimit = model.velocityLimit();
-  spec.positionLower = model.positionLower();
-  spec.positionUpper = model.positionUpper();
-  spec.qNominal = model.qNominal();
-  spec.gravity = model.gravity();
-  return spec;
 }
 
 // Compares `model` with MuJoCo running the MJCF of `model` changed by `change`.

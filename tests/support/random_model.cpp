@@ -57,4 +57,18 @@ Model randomModel(std::mt19937& rng, const RandomModelOptions& options) {
   return Model::build(std::move(spec));
 }
 
+ModelSpec specOf(const Model& model) {
+  ModelSpec spec;
+  spec.name = model.name();
+  spec.bodies = model.bodies();
+  spec.contacts = model.contacts();
+  spec.effortLimit = model.effortLimit();
+  spec.velocityLimit = model.velocityLimit();
+  spec.positionLower = model.positionLower();
+  spec.positionUpper = model.positionUpper();
+  spec.qNominal = model.qNominal();
+  spec.gravity = model.gravity();
+  return spec;
+}
+
 }  // namespace glissade::testing

@@ -20,4 +20,8 @@ Model randomModel(std::mt19937& rng, const RandomModelOptions& options = {});
 /// A random rotation matrix (uniform).
 Mat3 randomRotation(std::mt19937& rng);
 
+/// The spec a Model was built from (its bodies are already in depth-first order), to build a
+/// changed copy with Model::build.
+ModelSpec specOf(const Model& model);
+
 }  // namespace glissade::testing
