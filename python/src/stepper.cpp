@@ -5,6 +5,7 @@
 #include <array>
 
 #include "glissade/contact/contact_model.hpp"
+#include "glissade/problem/contact_coefficients.hpp"
 #include "glissade/problem/initial_guess.hpp"
 #include "glissade/stepper/input_saturation.hpp"
 #include "glissade/stepper/stepper.hpp"
@@ -100,8 +101,9 @@ void bindStepper(py::module_& m) {
       .def(py::init<>())
       .def_readwrite("mu", &ContactOptions::mu, "friction coefficient, > 0")
       .def_readwrite("c1", &ContactOptions::c1, "correction exponent amplitude of eq. (2)")
-      .def_readwrite("c2", &ContactOptions::c2, "correction gap sharpness [1/m]")
-      .def_readwrite("c3", &ContactOptions::c3, "correction denominator [kg]")
+      .def_readwrite("c2", &ContactOptions::c2, "correction gap sharpness [1/m] (default: the paper's 20; "
+                     "a robot's own: robot_contact_coefficients)")
+      .def_readwrite("c3", &ContactOptions::c3, "correction denominator [kg] (default: the paper's 10)")
       .def_readwrite("drift_compensation", &ContactOptions::driftCompensation)
       .def_readwrite("friction", &ContactOptions::friction)
       .def_property("ground", [](const ContactOptions& o) { return std::const_pointer_cast<Ground>(o.ground); },
@@ -114,6 +116,13 @@ void bindStepper(py::module_& m) {
       .def("validate", [](const ContactOptions& o) {
         if (const char* bad = invalidContactOption(o)) throw py::value_error(std::string("ContactOptions: ") + bad);
       }, "raises ValueError for an option out of its range");
+
+  m.def("robot_contact_coefficients", [](const Model& model) {
+    const ContactCoefficients c = robotContactCoefficients(model);
+    return py::make_tuple(c.c2, c.c3);
+  }, py::arg("model"),
+     "(c2 [1/m], c3 [kg]) of eq. (2) derived from the robot, the defaults of its scenarios "
+     "(include/glissade/problem/contact_coefficients.hpp); ANYmal: (20, 10)");
 
   py::class_<StepperOptions>(m, "StepperOptions", "Options of the contact step (include/glissade/stepper/stepper.hpp).")
       .def(py::init<>())

@@ -40,6 +40,21 @@ ValueAndDerivative driftCompensation(double gap, double dt, const ContactOptions
   return {gap / dt, 1.0 / dt};
 }
 
+double restingGap(double impulse, double dt, const ContactOptions& o) {
+  if (!o.driftCompensation || !(impulse > 0.0) || !(dt > 0.0) || !(o.c1 >= 0.0) || !std::isfinite(impulse) ||
+      !std::isfinite(dt))
+    return 0.0;
+  // h(d) = d + dt f C(d) is increasing; h(0) > 0 and, as C(d) <= C(0) for d <= 0, h(-dt f C(0)) <= 0.
+  const auto h = [&](double d) { return d + dt * impulse * complementarityCorrection(d, o).value; };
+  double lo = -dt * impulse * complementarityCorrection(0.0, o).value, hi = 0.0;
+  for (int i = 0; i < 200; ++i) {  // bisection to the last bit (about 60 halvings)
+    const double mid = 0.5 * (lo + hi);
+    if (!(mid > lo && mid < hi)) break;
+    (h(mid) > 0.0 ? hi : lo) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 void addContactTerms(const Eigen::Ref<const Eigen::VectorXd>& gaps, double dt,
                      const ContactOptions& o, Eigen::Ref<Eigen::MatrixXd> G,
                      Eigen::Ref<Eigen::VectorXd> c) {

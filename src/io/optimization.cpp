@@ -18,10 +18,13 @@ StageProblem scenarioProblem(const Scenario& scenario) {
 StandingGuess scenarioGuess(const Scenario& scenario, const ShootingProblem& problem) {
   StandingGuess guess =
       standingGuess(*scenario.model, scenario.stepper, scenario.x0, scenario.initialGuess, scenario.knots);
+  if (scenario.initialGuess != InitialGuess::Balance) return guess;
+  const Eigen::VectorXd rest = supportState(*scenario.model, scenario.stepper, scenario.x0);
   std::vector<Eigen::MatrixXd> Ks;
-  if (scenario.initialGuess == InitialGuess::Balance &&
-      regulatorGains(problem, scenario.x0, guess.us.front(), scenario.solver.regularizationMin, Ks))
+  if (regulatorGains(problem, rest, guess.us.front(), scenario.solver.regularizationMin, Ks)) {
     guess.Ks = std::move(Ks);
+    guess.xs.assign(guess.xs.size(), rest);
+  }
   return guess;
 }
 

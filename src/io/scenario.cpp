@@ -11,6 +11,7 @@
 #include "glissade/io/yaml_reader.hpp"
 #include "glissade/model/robot_loader.hpp"
 #include "glissade/model/state.hpp"
+#include "glissade/problem/contact_coefficients.hpp"
 
 namespace glissade {
 
@@ -47,6 +48,9 @@ class ScenarioParser {
                              formatNumber(s.stepper.dt) + " s)");
     s.knots = static_cast<int>(steps);
     s.stepper.contact.mu = root_["mu"] ? y_.inRange(root_["mu"], "mu", kMinFriction, kMaxFriction) : 0.7;
+    const ContactCoefficients robotContact = robotContactCoefficients(*model_);
+    s.stepper.contact.c2 = robotContact.c2;
+    s.stepper.contact.c3 = robotContact.c3;
     if (root_["contact"]) parseContact(root_["contact"], s.stepper.contact);
     if (root_["terrain"]) {
       if (root_["contact"] && root_["contact"]["ground_height"])

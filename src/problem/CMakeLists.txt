@@ -6,6 +6,7 @@ add_library(glissade_problem STATIC
   cost_registry.cpp
   cost_stack.cpp
   cost_term.cpp
+  contact_coefficients.cpp
   cost_term_check.cpp
   initial_guess.cpp
   plan.cpp

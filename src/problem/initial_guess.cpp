@@ -98,6 +98,29 @@ StandingGains standingGains(const Model& model, const Eigen::VectorXd& q, const 
   return gains;
 }
 
+Eigen::VectorXd supportState(const Model& model, const StepperOptions& stepper, const Eigen::VectorXd& x0) {
+  Data data = model.createData();
+  forwardKinematics(model, data, x0.head(model.nq()));
+  contactKinematics(model, data);
+  const Ground& ground = *stepper.contact.ground;
+  const std::vector<int> support = supportingContacts(model, data, ground);
+  Eigen::VectorXd x = x0;
+  if (support.empty()) return x;
+  std::vector<ContactFrame> frames(model.ncontacts());
+  contactFrames(model, data, ground, frames);
+  const double impulse = model.totalMass() * model.gravity().norm() * stepper.dt / static_cast<double>(support.size());
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  double depth = 0.0;
+  for (const int c : support) {
+    normal += frames[c].normal();
+    depth -= restingGap(impulse, stepper.dt, stepper.contact);
+  }
+  depth /= static_cast<double>(support.size());
+  if (!(normal.norm() > 0.0) || !(depth > 0.0)) return x;
+  x.head<3>() -= depth * normal.normalized();
+  return x;
+}
+
 StandingGuess standingGuess(const Model& model, const StepperOptions& stepper, const Eigen::VectorXd& x0,
                             InitialGuess guess, int horizon) {
   const int nu = model.nu(), nv = model.nv();

@@ -179,6 +179,33 @@ TEST(ContactModel, ForceVersusPenetrationHasTheShapeOfFigure2) {
   EXPECT_GT(restingForce(-0.001, true), 1.9 * restingForce(-0.001, false));
 }
 
+// restingGap: the depth where the step carries exactly the weight, so a body at rest stays at rest
+// (the force of Fig. 2 crosses the weight there), for a 40 kg mass and for lighter and softer ones.
+TEST(ContactModel, RestingGapIsWhereTheStepCarriesTheWeight) {
+  const double m = 40.0, weight = m * 9.81, dt = 0.01;
+  const ContactOptions paper;
+  const double d = restingGap(weight * dt, dt, paper);
+  EXPECT_LT(d, 0.0);
+  EXPECT_GT(d, -dt * weight * dt * complementarityCorrection(0.0, paper).value);
+  EXPECT_NEAR(restingForce(d, true), weight, 1e-9 * weight);
+  EXPECT_LT(restingForce(0.9 * d, true), weight);
+  EXPECT_GT(restingForce(1.1 * d, true), weight);
+  for (const double impulse : {1e-6, 0.06, 1.0, 30.0})
+    for (const double c3 : {0.5, 10.0, 300.0}) {
+      ContactOptions o;
+      o.c3 = c3;
+      const double r = restingGap(impulse, dt, o);
+      EXPECT_NEAR(r + dt * impulse * complementarityCorrection(r, o).value, 0.0, 1e-14 * std::abs(r))
+          << "f " << impulse << " c3 " << c3;
+    }
+  ContactOptions noDrift;
+  noDrift.driftCompensation = false;
+  EXPECT_EQ(restingGap(weight * dt, dt, noDrift), 0.0);  // it creeps into the ground instead
+  EXPECT_EQ(restingGap(0.0, dt, paper), 0.0);
+  EXPECT_EQ(restingGap(NAN, dt, paper), 0.0);
+  EXPECT_EQ(restingGap(1.0, 0.0, paper), 0.0);
+}
+
 // Without tangential motion the exact Coulomb law and the relaxation agree (they differ only for
 // sliding contacts): Fig. 2 is the same for both friction models.
 TEST(ContactModel, Figure2IsTheSameForBothFrictionModels) {

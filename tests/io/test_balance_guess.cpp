@@ -1,7 +1,9 @@
 // The balance initial guess (io/optimization.hpp scenarioGuess, solver/feedback_policy.hpp
 // regulatorGains): the gravity-compensating controls rolled out with the scenario problem's own
-// regulator at the start. It holds the humanoid on its flat soles, which the joint PD of the
-// gravity-compensating guess cannot.
+// regulator at the robot resting on its supports (problem/initial_guess.hpp supportState). It
+// holds the humanoid on its flat soles, which the joint PD of the gravity-compensating guess
+// cannot, and Bolt on its point feet with its own contact coefficients, which a regulator
+// linearized at the start itself (every foot at gap 0) cannot.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,6 +14,9 @@
 #include "glissade/io/optimization.hpp"
 #include "glissade/io/scenario.hpp"
 #include "glissade/model/state.hpp"
+#include "glissade/problem/contact_coefficients.hpp"
+#include "glissade/problem/initial_guess.hpp"
+#include "glissade/solver/feedback_policy.hpp"
 #include "glissade/stepper/stepper.hpp"
 
 namespace glissade {
@@ -46,15 +51,37 @@ TEST(BalanceGuess, HoldsTheHumanoidWhereTheJointPdLetsItSink) {
   const Scenario balance = humanoidStand("balance"), pd = humanoidStand("gravity_compensation");
   const StandingGuess b = scenarioGuess(balance), p = scenarioGuess(pd);
   ASSERT_EQ(static_cast<int>(b.Ks.size()), balance.knots);
-  // The same controls and states; the gains differ: the regulator feeds back the base (the first
+  // The same controls; the balance guess holds the resting state, the sole corners settled
+  // into the ground (0.78 mm here), the PD guess x0; the regulator feeds back the base (the first
   // six tangent columns), the joint PD does not.
   EXPECT_EQ(b.us, p.us);
-  EXPECT_EQ(b.xs, p.xs);
+  const Eigen::VectorXd rest = supportState(*balance.model, balance.stepper, balance.x0);
+  EXPECT_EQ(b.xs, std::vector<Eigen::VectorXd>(balance.knots + 1, rest));
+  EXPECT_EQ(p.xs, std::vector<Eigen::VectorXd>(balance.knots + 1, balance.x0));
+  EXPECT_GT(balance.x0[2] - rest[2], 1e-4);
+  EXPECT_LT(balance.x0[2] - rest[2], 2e-3);
+  EXPECT_EQ(rest.head<2>(), balance.x0.head<2>());
+  EXPECT_EQ(rest.tail(rest.size() - 3), balance.x0.tail(rest.size() - 3));
   EXPECT_GT(b.Ks[0].leftCols(6).norm(), 1.0);
   EXPECT_EQ(p.Ks[0].leftCols(6).norm(), 0.0);
   const double held = baseDrift(balance, b), sunk = baseDrift(pd, p);
   EXPECT_LT(held, 0.005) << "m over 2 s";
   EXPECT_GT(sunk, 0.05) << "m over 2 s";
+}
+
+TEST(BalanceGuess, HoldsBoltOnItsOwnContactWhereARegulatorAtGapZeroLetsItRise) {
+  const Scenario bolt = loadScenario(kSource + "/scenarios/bolt_side_shift.yaml");
+  const ContactCoefficients own = robotContactCoefficients(*bolt.model);
+  ASSERT_EQ(bolt.stepper.contact.c3, own.c3);
+  ASSERT_LT(bolt.stepper.contact.c3, 1.0) << "kg: a soft contact for the paper's 10 kg";
+  const StandingGuess held = scenarioGuess(bolt);
+  EXPECT_LT(baseDrift(bolt, held), 0.005) << "m over 2 s";
+  // The same regulator linearized and referenced at x0, where both feet are at gap 0: the legs
+  // extend with the feet held in the ground, and the rollout runs away.
+  StandingGuess atStart = held;
+  ASSERT_TRUE(regulatorGains(scenarioProblem(bolt), bolt.x0, held.us.front(), bolt.solver.regularizationMin, atStart.Ks));
+  atStart.xs.assign(bolt.knots + 1, bolt.x0);
+  EXPECT_GT(baseDrift(bolt, atStart), 0.05) << "m over 2 s";
 }
 
 TEST(BalanceGuess, IsTheScenarioKeyBalance) {

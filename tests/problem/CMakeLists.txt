@@ -5,3 +5,4 @@ glissade_add_test(NAME test_custom_term SOURCES test_custom_term.cpp LIBS glissa
 glissade_add_test(NAME test_initial_guess SOURCES test_initial_guess.cpp LIBS glissade_problem)
 glissade_add_test(NAME test_rollout_diagnosis SOURCES test_rollout_diagnosis.cpp LIBS glissade_problem)
 glissade_add_test(NAME test_plan_metrics SOURCES test_plan_metrics.cpp LIBS glissade_problem)
+glissade_add_test(NAME test_contact_coefficients SOURCES test_contact_coefficients.cpp LIBS glissade_io)

@@ -55,7 +55,7 @@ std::vector<ParsedCostTerm> parseExample(const CostTermRegistry& registry, const
   const Model& m = quadruped();
   const YamlReader yaml("example of '" + key + "'");
   const Eigen::VectorXd x0 = nominalState(m);
-  const CostParseContext context{yaml, m, x0};
+  const CostParseContext context{yaml, m, x0, 1.0, WeightUnits{}};
   std::vector<ParsedCostTerm> parsed;
   registry.find(key)->parse(context, YAML::Load(registry.find(key)->example), "costs." + key, parsed);
   return parsed;

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 import glissade
-from conftest import scenario_file
+from conftest import robot_file, scenario_file
 
 
 def test_load_scenario_reads_the_file():
@@ -95,3 +95,14 @@ def test_scenario_fields_are_writable():
     stepper.contact.mu = 0.3
     scenario.stepper = stepper
     assert scenario.stepper.contact.mu == 0.3
+
+
+def test_contact_coefficients_derive_from_the_robot():
+    """c2 and c3 of eq. (2) are the robot's unless the scenario gives them; ANYmal gets the paper's."""
+    assert glissade.robot_contact_coefficients(glissade.load_robot(robot_file("anymal"))) == (20.0, 10.0)
+    bolt = glissade.load_robot(robot_file("bolt"))
+    assert glissade.robot_contact_coefficients(bolt) == (31.0, 0.73)
+    scenario = glissade.load_scenario(scenario_file("bolt_side_shift"))
+    assert (scenario.stepper.contact.c2, scenario.stepper.contact.c3) == (31.0, 0.73)
+    given = glissade.load_scenario(scenario_file("bolt_side_shift"), {"contact.c3": "2"})
+    assert given.stepper.contact.c3 == 2.0

@@ -59,6 +59,14 @@ ValueAndDerivative complementarityCorrection(double gap, const ContactOptions& o
 /// d / dt if drift compensation is on and d < 0, else 0 [m/s]; derivative [1/s]. dt > 0 [s].
 ValueAndDerivative driftCompensation(double gap, double dt, const ContactOptions& options);
 
+/// The gap d* <= 0 [m] at which a contact that carries normal impulse f >= 0 [N s] per step of dt
+/// [s] rests: the step keeps it still when the correction's give equals the drift compensation's
+/// push, d* = -dt f C(d*) with C = complementarityCorrection (unique: d + dt f C(d) increases in d
+/// for c1 >= 0). 0 without drift compensation (the contact then creeps instead of resting), for
+/// f = 0, for c1 < 0 and for non-finite input. A standing robot's contacts sit there, not at d = 0,
+/// where the one-sided derivative of the drift compensation (above) misses its restoring push.
+double restingGap(double impulse, double dt, const ContactOptions& options);
+
 /// Adds the correction (2) to the normal diagonal entries of G (3nc x 3nc) and, if enabled, the
 /// drift compensation to the normal rows of c (3nc), for gaps d (nc) and time step dt [s].
 void addContactTerms(const Eigen::Ref<const Eigen::VectorXd>& gaps, double dt,

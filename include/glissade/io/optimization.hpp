@@ -55,9 +55,10 @@ struct OptimizationOutcome {
 StageProblem scenarioProblem(const Scenario& scenario);
 /// The scenario's initial guess (initial_guess) from its initial state x0. For `balance` the
 /// gravity-compensating guess whose closed-loop first rollout uses the scenario problem's own
-/// regulator at x0 (solver/feedback_policy.hpp regulatorGains: the LQR of the scenario's costs
-/// and dynamics linearized at the standing state) instead of the joint PD, which holds robots the
-/// joint PD cannot (a point-footed biped); where that linearization fails it keeps the joint PD.
+/// regulator instead of the joint PD, which holds robots the joint PD cannot (a point-footed
+/// biped): solver/feedback_policy.hpp regulatorGains, the LQR of the scenario's costs and dynamics
+/// linearized at the robot resting on its supports (supportState, problem/initial_guess.hpp),
+/// which is also the rollout's reference. Where that linearization fails it keeps the joint PD.
 /// `problem` is the scenario's (scenarioProblem, possibly with the MPC's contact options); the
 /// one-argument form builds it.
 StandingGuess scenarioGuess(const Scenario& scenario, const ShootingProblem& problem);

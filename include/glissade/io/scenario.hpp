@@ -8,7 +8,8 @@
 //   dt: 0.01                             # [s] > 0, default 0.01
 //   mu: 0.7                              # friction coefficient > 0, default 0.7
 //   contact:                             # optional: eq. (2) coefficients and drift compensation
-//     {c1: 8, c2: 20, c3: 10, drift_compensation: true,
+//     {c1: 8, c2: 20, c3: 10, drift_compensation: true,   # c2 [1/m] and c3 [kg] default to the
+//                                        # robot's (problem/contact_coefficients.hpp; ANYmal: 20, 10)
 //      ground_height: 0.0,               # the flat ground z = h (contact/flat_ground.hpp) [m]
 //                                        # (default 0; or a terrain, below)
 //      friction: relaxed,                # relaxed (the paper's convex problem (1), default) or
