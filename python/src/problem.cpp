@@ -34,7 +34,8 @@ struct PyStagePoint {
 
 /// A cost term written in Python (duck-typed): `residual_size` (int), `depends_on_control` (bool,
 /// default False), `needs` (optional: any of "contact_kinematics", "contact_velocities",
-/// "contact_frames"), `residual(point) -> (nr,)`, `jacobians(point) -> (Rx (nr, ndx), Ru (nr, nu)
+/// "contact_frames", "step_contact_derivatives": point.step's d_impulse_* and d_slip_velocity_* in
+/// jacobians()), `residual(point) -> (nr,)`, `jacobians(point) -> (Rx (nr, ndx), Ru (nr, nu)
 /// or None)`. Every call takes the GIL: a prototype, much slower than a C++ term. A Python
 /// exception makes the residual NaN (a numerical failure for the solver) and is kept in
 /// `last_error`.
@@ -50,7 +51,9 @@ class PythonCostTerm final : public CostTerm {
         if (n == "contact_kinematics") needs_.contactKinematics = true;
         else if (n == "contact_velocities") needs_.contactVelocities = needs_.contactKinematics = true;
         else if (n == "contact_frames") needs_.contactFrames = needs_.contactKinematics = true;
-        else throw py::value_error("needs: contact_kinematics, contact_velocities or contact_frames (got '" + n + "')");
+        else if (n == "step_contact_derivatives") needs_.stepContactDerivatives = true;
+        else throw py::value_error("needs: contact_kinematics, contact_velocities, contact_frames or step_contact_derivatives (got '" +
+                                   n + "')");
       }
   }
   ~PythonCostTerm() override {

@@ -174,6 +174,17 @@ void bindStepper(py::module_& m) {
                              py::return_value_policy::reference_internal, "(3 nc,) contact frames (t1, t2, n) [N s]")
       .def_property_readonly("velocities", [](StepperData& d) -> Eigen::VectorXd& { return d.y; },
                              py::return_value_policy::reference_internal, "(3 nc,) contact frames, after the step [m/s]")
+      .def_property_readonly("d_impulse_dx", [](StepperData& d) -> Eigen::MatrixXd& { return d.dImpulse_dx; },
+                             py::return_value_policy::reference_internal,
+                             "(3 nc, ndx) d impulses / d x after Stepper.contact_derivatives [N s per unit]")
+      .def_property_readonly("d_impulse_du", [](StepperData& d) -> Eigen::MatrixXd& { return d.dImpulse_du; },
+                             py::return_value_policy::reference_internal, "(3 nc, nu) d impulses / d u after Stepper.contact_derivatives")
+      .def_property_readonly("d_slip_velocity_dx", [](StepperData& d) -> Eigen::MatrixXd& { return d.dSlipVelocity_dx; },
+                             py::return_value_policy::reference_internal,
+                             "(2 nc, ndx) d (t1, t2 velocities after the step) / d x after Stepper.contact_derivatives [m/s per unit]")
+      .def_property_readonly("d_slip_velocity_du", [](StepperData& d) -> Eigen::MatrixXd& { return d.dSlipVelocity_du; },
+                             py::return_value_policy::reference_internal,
+                             "(2 nc, nu) d (t1, t2 velocities after the step) / d u after Stepper.contact_derivatives")
       .def_property_readonly("contacts", [](const StepperData& d) { return d.contacts; }, "ContactState of every contact (copies)")
       .def_property_readonly("frames", [](const StepperData& d) {
         std::vector<Mat3> R;
@@ -238,6 +249,9 @@ void bindStepper(py::module_& m) {
         return py::make_tuple(next, A, B, statuses.of(status));
       }, py::arg("data"), py::arg("x"), py::arg("u"),
          "(x_next, A = d x_next / d x (ndx, ndx), B = d x_next / d u (ndx, nu), StepStatus), tangent spaces")
+      .def("contact_derivatives", &Stepper::contactDerivatives, py::arg("data"),
+           "The impulse and slip-velocity derivatives of the step the last step_derivatives on `data` took, into "
+           "data.d_impulse_dx, d_impulse_du, d_slip_velocity_dx and d_slip_velocity_du")
       .def("step_derivatives_into", [statuses](const Stepper& s, StepperData& d, const py::object& x, const py::object& u,
                                                VectorOut& out, MatrixOut& A, MatrixOut& B) {
         py::object xc, uc;

@@ -89,7 +89,7 @@ class ScenarioParser {
       else if (unit != "si")
         y_.fail("weight_unit", "si or robot (got '" + unit + "')");
     }
-    const CostParseContext context{y_, *model_, x0_, lengthUnit, weightUnits};
+    const CostParseContext context{y_, *model_, x0_, lengthUnit, weightUnits, s.stepper.dt};
     s.costs = parseCosts(context, y_.required(root_, "", "costs"), "costs", registry_);
     if (root_["solver"]) parseSolver(root_["solver"], s.solver);
     if (root_["mpc"]) s.mpc = mpc(root_["mpc"], s.stepper.dt);

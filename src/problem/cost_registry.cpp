@@ -12,6 +12,7 @@
 #include "glissade/problem/terms/contact_height_term.hpp"
 #include "glissade/problem/terms/control_term.hpp"
 #include "glissade/problem/terms/foot_clearance_term.hpp"
+#include "glissade/problem/terms/friction_power_term.hpp"
 #include "glissade/problem/terms/joint_position_term.hpp"
 #include "glissade/problem/terms/state_term.hpp"
 
@@ -28,6 +29,7 @@ CostTermRegistry CostTermRegistry::builtin() {
   r.add("torque_limits", torqueLimitsCostType());
   r.add("base_velocity", baseVelocityCostType());
   r.add("foot_clearance", footClearanceCostType());
+  r.add("friction_power", frictionPowerCostType());
   return r;
 }
 
@@ -101,6 +103,17 @@ int CostParseContext::contact(const std::string& name, const std::string& key) c
   const int c = model.contactIndex(name);
   if (c < 0) yaml.fail(key, "a contact point of robot '" + model.name() + "' (no contact point '" + name + "')");
   return c;
+}
+
+std::vector<int> CostParseContext::contacts(const YAML::Node& node, const std::string& key) const {
+  std::vector<int> out;
+  if (!node) {
+    for (int n = 0; n < model.ncontacts(); ++n) out.push_back(n);
+    return out;
+  }
+  if (!node.IsSequence() || node.size() == 0) yaml.fail(key, "a non-empty list of contact point names" + YamlReader::found(node));
+  for (std::size_t n = 0; n < node.size(); ++n) out.push_back(contact(yaml.string(node[n], indexKey(key, n)), indexKey(key, n)));
+  return out;
 }
 
 Eigen::VectorXd CostParseContext::jointValues(const YAML::Node& node, const std::string& key) const {

@@ -14,6 +14,7 @@ StageNeeds& StageNeeds::operator|=(const StageNeeds& o) {
   contactKinematics = contactKinematics || o.contactKinematics;
   contactVelocities = contactVelocities || o.contactVelocities;
   contactFrames = contactFrames || o.contactFrames;
+  stepContactDerivatives = stepContactDerivatives || o.stepContactDerivatives;
   return *this;
 }
 

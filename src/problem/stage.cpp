@@ -73,6 +73,11 @@ bool StageModel::evaluate(double t, const ConstVectorRef& x, const ConstVectorRe
 bool StageModel::linearize(double t, const ConstVectorRef& x, const ConstVectorRef& u, StageData& data,
                            KnotDerivatives& out) const {
   if (!usable(stepper_->stepDerivatives(*data.step, x, u, data.xnext, out.A, out.B))) return false;
+  if (needs_.stepContactDerivatives) {
+    bool needed = false;  // by a term active at t
+    for (const CostEntry& e : costs_.entries()) needed = needed || (e.term->needs().stepContactDerivatives && active(e.windows, t));
+    if (needed) stepper_->contactDerivatives(*data.step);
+  }
   out.lx.setZero();
   out.lu.setZero();
   out.lxx.setZero();

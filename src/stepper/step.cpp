@@ -48,6 +48,12 @@ StepperData::StepperData(const Model& model)
   W = Eigen::MatrixXd::Zero(m, m);
   Dproj = Eigen::MatrixXd::Zero(m, m);
   for (Eigen::MatrixXd* M : {&intQm, &intVm, &intQn, &intVn}) *M = Eigen::MatrixXd::Zero(nv, nv);
+  dImpulse_dx = Eigen::MatrixXd::Zero(m, 2 * nv);
+  dImpulse_du = Eigen::MatrixXd::Zero(m, nu);
+  dSlipVelocity_dx = Eigen::MatrixXd::Zero(2 * nc, 2 * nv);
+  dSlipVelocity_du = Eigen::MatrixXd::Zero(2 * nc, nu);
+  slipRows = Eigen::MatrixXd::Zero(2 * nc, nv);
+  dSlip_dp = Eigen::MatrixXd::Zero(2 * nc, np);
   lu = Eigen::PartialPivLU<Eigen::MatrixXd>(m);
 }
 

@@ -19,7 +19,35 @@ void integrationTimes(const Mat6& V6, double h, const In& in, Out&& out) {
   out.bottomRows(n) = h * in.bottomRows(n);
 }
 
+// From derivatives in p = (q_m, v0, u_hat) (rows x np) to those in x = (q0, v0) and u, through
+// q_m = q0 (+) (dt/2) v0 (Qm, Vm: the base blocks of its integration Jacobians) and u_hat(u).
+template <class In>
+void chainToStateAndControl(const In& dp, const Mat6& Qm, const Mat6& Vm, double dt, const Eigen::VectorXd& slope,
+                            int nv, Eigen::MatrixXd& dx, Eigen::MatrixXd& du) {
+  const int nu = static_cast<int>(slope.size()), nj = nv - 6;
+  const auto dqm = dp.leftCols(nv);
+  dx.leftCols<6>().noalias() = dqm.template leftCols<6>() * Qm;
+  dx.middleCols(6, nj) = dqm.rightCols(nj);
+  dx.rightCols(nv) = dp.middleCols(nv, nv);
+  dx.middleCols<6>(nv).noalias() += dqm.template leftCols<6>() * ((0.5 * dt) * Vm);
+  dx.rightCols(nj) += (0.5 * dt) * dqm.rightCols(nj);
+  du = dp.rightCols(nu) * slope.asDiagonal();
+}
+
 }  // namespace
+
+void Stepper::contactDerivatives(StepperData& data) const {
+  const int nv = model_.nv(), nc = model_.ncontacts();
+  const double dt = options_.dt;
+  const Mat6 Qm = data.intQm.topLeftCorner<6, 6>(), Vm = data.intVm.topLeftCorner<6, 6>();
+  chainToStateAndControl(data.Z, Qm, Vm, dt, data.saturationSlope, nv, data.dImpulse_dx, data.dImpulse_du);
+  // y_t = R^T J_w v+ (rows t1, t2): E's rows at fixed v+ plus J_t dv+/dp, Pt = (dv+/dp)^T.
+  for (int i = 0; i < nc; ++i) data.slipRows.middleRows<2>(2 * i) = data.contactJacobian.middleRows<2>(3 * i);
+  data.dSlip_dp.noalias() = data.slipRows * data.Pt.transpose();
+  for (int i = 0; i < nc; ++i) data.dSlip_dp.block(2 * i, 0, 2, nv) += data.E.middleRows<2>(3 * i);
+  chainToStateAndControl(data.dSlip_dp, Qm, Vm, dt, data.saturationSlope, nv, data.dSlipVelocity_dx,
+                         data.dSlipVelocity_du);
+}
 
 StepStatus Stepper::stepDerivatives(StepperData& data, const Eigen::Ref<const Eigen::VectorXd>& x,
                                     const Eigen::Ref<const Eigen::VectorXd>& u, Eigen::Ref<Eigen::VectorXd> xNext,

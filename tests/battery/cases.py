@@ -376,6 +376,11 @@ def cost_cases():
     add("foot-clearance-unknown-contact", ck, dict(fc, contacts=["foot", "XF"]), ck + ".contacts[1]")
     add("foot-clearance-contacts-empty", ck, dict(fc, contacts=[]), ck + ".contacts")
     add("foot-clearance-weight-negative", ck, dict(fc, weight=-1), ck + ".weight")
+    fp = "costs.friction_power"
+    add("friction-power-weight-missing", fp, {"contacts": ["foot"]}, fp + ".weight")
+    add("friction-power-weight-negative", fp, {"weight": -1}, fp + ".weight")
+    add("friction-power-unknown-contact", fp, {"weight": 1, "contacts": ["XF"]}, fp + ".contacts[0]")
+    add("friction-power-unknown-key", fp, {"weight": 1, "clearance": 0.05}, fp + ".clearance")
     return c
 
 

@@ -2,6 +2,7 @@
 // whole pipeline and checks what must come out.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -89,6 +90,25 @@ TEST(Gaits, CommandedVelocityWithClearanceStepsWithoutItSkates) {
               w.metrics.baseDisplacement.x(), high, w.metrics.loadedSlipDistance);
   EXPECT_GT(w.metrics.loadedSlipDistance, 0.5);
   EXPECT_EQ(high, 0);
+}
+
+// The friction power term (docs/extending.md) on the emerging gait: with it the loaded feet do not
+// slide (they move only while unloaded), and the goal is still reached; the shipped gait itself
+// slides its loaded feet for decimetres.
+TEST(Gaits, FrictionPowerKeepsTheLoadedFeetOfTheEmergingGaitFromSliding) {
+  const Scenario s = testing::shippedScenario("emerging_gait", {{"costs.friction_power", "{weight: 1e-3}"}});
+  const OptimizationOutcome o = optimizeScenario(s);
+  ASSERT_TRUE(converged(o.status)) << toString(o.status);
+  const OptimizationOutcome shipped = optimizeScenario(testing::shippedScenario("emerging_gait"));
+  std::printf("emerging gait with friction power: %.3f m forward, loaded slip %.4f m (without the term: %.3f m)\n",
+              o.metrics.baseDisplacement.x(), o.metrics.loadedSlipDistance, shipped.metrics.loadedSlipDistance);
+  EXPECT_GT(o.metrics.baseDisplacement.x(), 0.475);  // within 5% of the 0.5 m goal
+  EXPECT_LT(o.metrics.loadedSlipDistance, 0.005);
+  EXPECT_GT(shipped.metrics.loadedSlipDistance, 0.2);
+  const auto part = std::find(o.costPartNames.begin(), o.costPartNames.end(), "friction_power");
+  ASSERT_NE(part, o.costPartNames.end());
+  EXPECT_GT(o.costParts[part - o.costPartNames.begin()], 0.0);
+  testing::expectPhysicallyConsistent(s, o);
 }
 
 }  // namespace

@@ -287,7 +287,7 @@ TEST(Scenario, BadInputNamesFileKeyAndExpectation) {
   expectInputError(writeScenario("bad_foot", "horizon: 1\ncosts:\n  foot_heights:\n    - {foot: XF, height: 0.1, weight: 1}\n"),
                    "costs.foot_heights[0].foot", "no contact point 'XF'");
   expectInputError(writeScenario("unknown_term", "horizon: 1\ncosts:\n  speed: {weight: 1}\n"), "costs.speed",
-                   "a registered cost term (base_velocity, foot_clearance, foot_heights, goal, input, joint_limits, "
+                   "a registered cost term (base_velocity, foot_clearance, foot_heights, friction_power, goal, input, joint_limits, "
                    "references, regularization, torque_limits)");
   expectInputError(writeScenario("duplicate_name",
                                  "horizon: 1\ncosts:\n  references:\n    - {name: a, windows: [[0, 1]], joints: {LF_KFE: 1}, weight: 1}\n"

@@ -6,3 +6,4 @@ glissade_add_test(NAME test_initial_guess SOURCES test_initial_guess.cpp LIBS gl
 glissade_add_test(NAME test_rollout_diagnosis SOURCES test_rollout_diagnosis.cpp LIBS glissade_problem)
 glissade_add_test(NAME test_plan_metrics SOURCES test_plan_metrics.cpp LIBS glissade_problem)
 glissade_add_test(NAME test_contact_coefficients SOURCES test_contact_coefficients.cpp LIBS glissade_io)
+glissade_add_test(NAME test_friction_power SOURCES test_friction_power.cpp LIBS glissade_problem)

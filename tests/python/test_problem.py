@@ -61,6 +61,36 @@ class PythonFootHeights:
         return Rx, None
 
 
+class PythonFrictionPower:
+    """r_c = F_t . v_t [W] per contact, as glissade's friction_power, from the step's contact derivatives."""
+
+    depends_on_control = True
+    needs = ["step_contact_derivatives"]
+
+    def __init__(self, model, dt):
+        self.nc, self.dt = model.ncontacts, dt
+        self.residual_size = model.ncontacts
+
+    def parts(self, step):
+        f = np.asarray(step.impulses).reshape(self.nc, 3)[:, :2] / self.dt
+        y = np.asarray(step.velocities).reshape(self.nc, 3)[:, :2]
+        return f, y
+
+    def residual(self, point):
+        f, y = self.parts(point.step)
+        return np.einsum("ij,ij->i", f, y)
+
+    def jacobians(self, point):
+        step = point.step
+        f, y = self.parts(step)
+        rows = []
+        for c in range(self.nc):
+            fx, fu = step.d_impulse_dx[3 * c:3 * c + 2] / self.dt, step.d_impulse_du[3 * c:3 * c + 2] / self.dt
+            yx, yu = step.d_slip_velocity_dx[2 * c:2 * c + 2], step.d_slip_velocity_du[2 * c:2 * c + 2]
+            rows.append((y[c] @ fx + f[c] @ yx, y[c] @ fu + f[c] @ yu))
+        return np.array([r[0] for r in rows]), np.array([r[1] for r in rows])
+
+
 class Raising(PythonJointPositions):
     def residual(self, point):
         raise RuntimeError("this term is broken on purpose")
@@ -123,6 +153,14 @@ def test_python_terms_pass_the_finite_difference_check_and_a_wrong_one_fails(any
     for term in (PythonJointPositions(anymal), PythonControl(anymal), PythonFootHeights(anymal)):
         check = glissade.check_cost_term(stepper, term, glissade.Activation.quadratic(np.ones(term.residual_size)), 0.0, x, u)
         assert check.evaluated and check.worst < 1e-5, type(term).__name__
+
+    # Sliding sideways: the step's contact derivatives reach a Python term.
+    sliding = standing.copy()
+    sliding[2] -= 0.001
+    sliding[anymal.nq + 1] = 2.0
+    power = PythonFrictionPower(anymal, stepper.options.dt)
+    check = glissade.check_cost_term(stepper, power, glissade.Activation.quadratic(np.ones(4)), 0.0, sliding, u)
+    assert check.evaluated and check.value > 0.0 and check.worst < 1e-5
 
     class WrongSign(PythonJointPositions):
         def jacobians(self, point):

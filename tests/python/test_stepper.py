@@ -252,3 +252,28 @@ def test_a_python_loop_of_steps_matches_rollout_plan(anymal, standing):
     assert plan.status == [glissade.StepStatus.OK] * 20
     np.testing.assert_array_equal(plan.control, controls)
     assert plan.knots == 20 and plan.dt == stepper.options.dt
+
+
+def test_contact_derivatives_match_finite_differences_while_sliding(anymal, standing):
+    """Stepper.contact_derivatives: impulses and slip velocities against central differences in u."""
+    stepper = precise_stepper(anymal)
+    data = stepper.create_data()
+    x = pressed(anymal, standing)
+    x[anymal.nq + 1] = 2.0
+    u = 5.0 * np.sin(np.arange(anymal.nu))
+    *_, status = stepper.step_derivatives(data, x, u)
+    assert [c.regime for c in data.contacts] == [R.SLIDE] * 4
+    stepper.contact_derivatives(data)
+    analytic = np.vstack([data.d_impulse_du, data.d_slip_velocity_du]).copy()
+    assert data.d_impulse_dx.shape == (12, stepper.ndx)
+    assert data.d_slip_velocity_dx.shape == (8, stepper.ndx)
+
+    def outcome(uu):
+        stepper.step(data, x, uu)
+        y = np.asarray(data.velocities).reshape(4, 3)[:, :2].ravel()
+        return np.concatenate([np.asarray(data.impulses).copy(), y])
+
+    h = 1e-6
+    fd = np.column_stack([(outcome(u + h * e) - outcome(u - h * e)) / (2 * h) for e in np.eye(anymal.nu)])
+    assert np.abs(analytic - fd).max() < 1e-6 * max(1.0, np.abs(fd).max())
+    assert np.abs(analytic[:12]).max() > 1e-4  # the impulses do depend on the torques

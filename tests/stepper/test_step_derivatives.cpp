@@ -1,5 +1,6 @@
-// The exact step derivatives A = df/dx, B = df/du against central finite differences of the whole
-// step on the state manifold, in every contact regime; each case asserts the regime of every foot
+// The exact step derivatives A = df/dx, B = df/du, and those of its contact outcome (impulses and
+// tangential contact velocities, Stepper::contactDerivatives), against central finite differences
+// of the whole step on the state manifold, in every contact regime; each case asserts the regime of every foot
 // (and its distance from the regime boundaries) before comparing. On flat ground, on a curved
 // ground (the dome of tests/support), where the contact frames depend on the contact positions,
 // and on a flat ground with a friction patch, where the contacts have different coefficients.
@@ -34,6 +35,7 @@ struct RegimeCase {
   std::vector<ContactRegime> expected;
   bool airborne = false;  // every gap > 0
   double tolerance = kTolerance;
+  bool impulsesDetermined = true;  // false for redundant sticking contacts (their internal forces are not)
 };
 
 constexpr double kMargin = 1e-3;     // minimum distance to a regime boundary (classifier units)
@@ -87,6 +89,40 @@ void checkDerivatives(const Model& model, const RegimeCase& rc, FrictionModel fr
   ::testing::Test::RecordProperty(rc.name + " (" + toString(friction) + "): relative error", errors);
   EXPECT_LT(errorA, rc.tolerance) << rc.name << " (" << toString(friction) << ")";
   EXPECT_LT(errorB, rc.tolerance) << rc.name << " (" << toString(friction) << ")";
+  if (!rc.impulsesDetermined) return;
+
+  // The contact outcome (Stepper::contactDerivatives): impulses and tangential velocities after the step.
+  const int nc = model.ncontacts();
+  auto outcome = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& out) {
+    Eigen::VectorXd next(nx);
+    stepper.step(data, x, u, next);
+    out.resize(5 * nc);
+    out.head(3 * nc) = data.f;
+    for (int i = 0; i < nc; ++i) out.segment<2>(3 * nc + 2 * i) = data.y.segment<2>(3 * i);
+  };
+  auto outcomeOfState = [&](const Eigen::VectorXd& x, Eigen::VectorXd& y) { outcome(x, rc.u, y); };
+  auto outcomeOfInput = [&](const Eigen::VectorXd& u, Eigen::VectorXd& y) { outcome(rc.x, u, y); };
+  const Eigen::MatrixXd Cx = fd::centralDifference(outcomeOfState, rc.x, ndx, fd::stateRetraction(model), 5 * nc,
+                                                   fd::euclideanDifference());
+  const Eigen::MatrixXd Cu = fd::centralDifference(outcomeOfInput, rc.u, nu, fd::euclideanRetraction(), 5 * nc,
+                                                   fd::euclideanDifference());
+  ASSERT_EQ(stepper.stepDerivatives(data, rc.x, rc.u, xNext, A, B), StepStatus::Ok);
+  stepper.contactDerivatives(data);
+  Eigen::MatrixXd analyticX(5 * nc, ndx), analyticU(5 * nc, nu);
+  analyticX << data.dImpulse_dx, data.dSlipVelocity_dx;
+  analyticU << data.dImpulse_du, data.dSlipVelocity_du;
+  // Impulses are N s and velocities m/s; each block is compared on its own scale.
+  const double fx = fd::relativeError(analyticX.topRows(3 * nc), Cx.topRows(3 * nc), 1e-3);
+  const double fu = fd::relativeError(analyticU.topRows(3 * nc), Cu.topRows(3 * nc), 1e-3);
+  const double yx = fd::relativeError(analyticX.bottomRows(2 * nc), Cx.bottomRows(2 * nc));
+  const double yu = fd::relativeError(analyticU.bottomRows(2 * nc), Cu.bottomRows(2 * nc));
+  std::snprintf(errors, sizeof errors, "f %.1e %.1e, y_t %.1e %.1e", fx, fu, yx, yu);
+  ::testing::Test::RecordProperty(rc.name + " (" + toString(friction) + "): contact outcome error", errors);
+  const double tolerance = 10.0 * rc.tolerance;
+  EXPECT_LT(fx, tolerance) << rc.name << " (" << toString(friction) << "): d f / d x, " << errors;
+  EXPECT_LT(fu, tolerance) << rc.name << " (" << toString(friction) << "): d f / d u, " << errors;
+  EXPECT_LT(yx, tolerance) << rc.name << " (" << toString(friction) << "): d y_t / d x, " << errors;
+  EXPECT_LT(yu, tolerance) << rc.name << " (" << toString(friction) << "): d y_t / d u, " << errors;
 }
 
 Eigen::VectorXd joints(const Model& model, double amplitude, double phase) {
@@ -160,6 +196,7 @@ std::vector<RegimeCase> humanoidCases(const Model& model) {
   RegimeCase sticking{"humanoid sticking on both soles", "humanoid", x, hold, stick};
   sticking.x[nq + 2] = -0.2;
   sticking.tolerance = 1e-3;
+  sticking.impulsesDetermined = false;
   cases.push_back(sticking);
   RegimeCase sliding{"humanoid sliding on both soles", "humanoid", x, hold, slide};
   sliding.x[nq + 0] = 2.0;  // forward at 2 m/s
@@ -227,12 +264,14 @@ void expectNoAllocation(FrictionModel friction) {
   Eigen::VectorXd xNext(stepper.nx());
   Eigen::MatrixXd A(stepper.ndx(), stepper.ndx()), B(stepper.ndx(), stepper.nu());
   stepper.stepDerivatives(data, x, u, xNext, A, B);  // warm-up
+  stepper.contactDerivatives(data);
   int sliding = 0;  // the sliding rows are the ones where the Coulomb derivative differs
   for (const ContactState& s : data.contacts) sliding += s.regime.regime == ContactRegime::Slide;
   EXPECT_GT(sliding, 0) << toString(friction);
   testing::AllocationCounter counter;
   stepper.step(data, x, u, xNext);
   stepper.stepDerivatives(data, x, u, xNext, A, B);
+  stepper.contactDerivatives(data);
   EXPECT_EQ(counter.count(), 0u) << toString(friction);
 }
 

@@ -55,6 +55,8 @@
 //          windows: [[t0, t1], ...]}
 //     foot_clearance:                   # swing-foot clearance (terms/foot_clearance_term.hpp)
 //       {clearance: m, weight: w, contacts: [LF, ...], windows: [[t0, t1], ...]}
+//     friction_power:                   # power of the friction forces (terms/friction_power_term.hpp)
+//       {weight: w, contacts: [LF, ...], windows: [[t0, t1], ...]}
 //     Time windows are in absolute time (knot n at t0 + n dt; t0 = 0 offline, advanced by the MPC).
 //     Term names are unique within the running and within the terminal costs.
 //   solver: {max_iterations, threads, cost_tolerance, expected_decrease_tolerance,

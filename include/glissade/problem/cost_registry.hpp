@@ -63,6 +63,8 @@ struct CostParseContext {
   /// Units of the weights (scenario `weight_unit`). Every parser converts the weights it reads
   /// with the helpers below (weight, stateWeightScale, effortWeightScale), for its residual's unit.
   WeightUnits weightUnits;
+  /// [s] the scenario's time step (> 0): terms on the step's impulses turn them into forces.
+  double dt = 0.01;
 
   /// A weight w per `unit` of its residual, per SI unit: w / unit^2.
   double weight(double w, double unit) const { return w / (unit * unit); }
@@ -77,6 +79,9 @@ struct CostParseContext {
   int joint(const std::string& name, const std::string& key) const;
   /// Index of contact point `name` (InputError at `key` when the robot has none).
   int contact(const std::string& name, const std::string& key) const;
+  /// Indices of the optional list of contact point names `node` at `key` (non-empty); every
+  /// contact point of the robot when `node` is undefined.
+  std::vector<int> contacts(const YAML::Node& node, const std::string& key) const;
   /// Per-joint values (model/joint_values.hpp), starting from zeros.
   Eigen::VectorXd jointValues(const YAML::Node& node, const std::string& key) const;
   /// WEIGHTS of a state term (2 nv, tangent order; zeros when `node` is undefined), as written

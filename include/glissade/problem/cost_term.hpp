@@ -8,7 +8,8 @@
 // u before saturation (nu; empty in the terminal stage), and what the stage computed once for all
 // its terms:
 //   step        the contact step from (x, u) (stepper/stepper.hpp StepperData: applied torques
-//               and the saturation slope, contact frames, impulses and regimes at the half step);
+//               and the saturation slope, contact frames, impulses and regimes at the half step,
+//               and in jacobians() the contact derivatives if the term asks for them, StageNeeds);
 //               null in the terminal stage
 //   kinematics  at the knot's configuration q (StageKinematics), filled as far as the stage's
 //               terms asked for it (CostTerm::needs): contact positions and world Jacobians,
@@ -53,7 +54,11 @@ struct StageNeeds {
   bool contactKinematics = false;  ///< contact positions and world Jacobians at q
   bool contactVelocities = false;  ///< + contact velocities J v and d(J v)/dq at (q, v)
   bool contactFrames = false;      ///< + ground frames (gap, normal, ...) at the contact positions
+  /// The step's contact derivatives (StepperData dImpulse_*, dSlipVelocity_*: Stepper::
+  /// contactDerivatives) when the stage linearizes; not kinematics of the knot.
+  bool stepContactDerivatives = false;
   StageNeeds& operator|=(const StageNeeds& o);
+  /// Whether any kinematics of the knot is needed.
   bool any() const { return contactKinematics || contactVelocities || contactFrames; }
 };
 

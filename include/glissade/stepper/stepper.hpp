@@ -140,6 +140,12 @@ struct StepperData {
   std::vector<ContactRegimeInfo> regimes;  ///< nc
   std::vector<ContactState> contacts;      ///< nc: the same in world coordinates
   ConeQpResult qpResult;
+  /// After contactDerivatives(): the impulses' derivatives d f / d x (3nc x ndx, tangent space of
+  /// x) and d f / d u (3nc x nu) [N s per unit], and those of the tangential contact velocities
+  /// after the step, y_t = rows t1, t2 of y (row 2i + k = y_3i+k; 2nc x ndx, 2nc x nu) [m/s per
+  /// unit]. In the contact frames, which move with the contact on a curved ground (their
+  /// rotation's derivative is included).
+  Eigen::MatrixXd dImpulse_dx, dImpulse_du, dSlipVelocity_dx, dSlipVelocity_du;
   // --- workspace; with M = L^T D L (mass_matrix_factorization.hpp) ---------------------------
   ConeQpSolver qp;
   Eigen::VectorXd qm;
@@ -155,6 +161,7 @@ struct StepperData {
   Eigen::MatrixXd Pt;          ///< np x nv: (L^-T dF1/dp)^T, then (dv+/dp)^T
   Eigen::MatrixXd E, rhs, Z;   ///< 3nc x nv, 3nc x np, 3nc x np
   Eigen::MatrixXd W, Dproj, intQm, intVm, intQn, intVn;
+  Eigen::MatrixXd slipRows, dSlip_dp;  ///< 2nc x nv: tangential rows of contactJacobian; 2nc x np
   Eigen::VectorXd zarg;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
 };
@@ -182,6 +189,12 @@ class Stepper {
   StepStatus stepDerivatives(StepperData& data, const Eigen::Ref<const Eigen::VectorXd>& x,
                              const Eigen::Ref<const Eigen::VectorXd>& u, Eigen::Ref<Eigen::VectorXd> xNext,
                              Eigen::Ref<Eigen::MatrixXd> A, Eigen::Ref<Eigen::MatrixXd> B) const;
+
+  /// The derivatives of the contact outcome of the step that the last stepDerivatives() on `data`
+  /// computed (its status usable), into data.dImpulse_* and data.dSlipVelocity_*: for costs on
+  /// impulses and slip. Not part of stepDerivatives, which the solver calls at every knot, as most
+  /// problems do not need them. No allocation.
+  void contactDerivatives(StepperData& data) const;
 
  private:
   const Model& model_;

@@ -48,16 +48,7 @@ CostTermType footClearanceCostType() {
               // The residual is a gap times a speed.
               const double weight = c.weight(c.yaml.nonNegative(c.yaml.required(e, k, "weight"), joinKey(k, "weight")),
                                              c.weightUnits.length * c.weightUnits.linearVelocity);
-              std::vector<int> contacts;
-              if (const YAML::Node names = e["contacts"]) {
-                const std::string ck = joinKey(k, "contacts");
-                if (!names.IsSequence() || names.size() == 0)
-                  c.yaml.fail(ck, "a non-empty list of contact point names" + YamlReader::found(names));
-                for (std::size_t n = 0; n < names.size(); ++n)
-                  contacts.push_back(c.contact(c.yaml.string(names[n], indexKey(ck, n)), indexKey(ck, n)));
-              } else {
-                for (int n = 0; n < c.model.ncontacts(); ++n) contacts.push_back(n);
-              }
+              const std::vector<int> contacts = c.contacts(e["contacts"], joinKey(k, "contacts"));
               const std::string name = c.name(e, k, list ? "foot_clearance " + std::to_string(index++) : "foot_clearance");
               const int nr = 2 * static_cast<int>(contacts.size());
               out.push_back({StagePlacement::Running, k,
