@@ -85,6 +85,25 @@ void BM_StepDerivatives(benchmark::State& state) {
 }
 BENCHMARK(BM_StepDerivatives);
 
+// The contact outcome's derivatives after a step's (Stepper::contactDerivatives, what the
+// friction_power term asks for), at the same standing state; the step derivatives run once before.
+void BM_ContactDerivatives(benchmark::State& state) {
+  const Model& m = quadruped();
+  const Standing s(m);
+  const Stepper stepper(m, stepperOptions());
+  StepperData data = stepper.createData();
+  Eigen::VectorXd xNext(stepper.nx());
+  Eigen::MatrixXd A(stepper.ndx(), stepper.ndx()), B(stepper.ndx(), stepper.nu());
+  stepper.stepDerivatives(data, s.x, s.u, xNext, A, B);
+  for (auto _ : state) {
+    stepper.contactDerivatives(data);
+    benchmark::DoNotOptimize(data.dImpulse_dx.data());
+    benchmark::DoNotOptimize(data.dSlipVelocity_du.data());
+  }
+  state.counters["contacts"] = feetInContact(data);
+}
+BENCHMARK(BM_ContactDerivatives);
+
 // MuJoCo on the generated MJCF of the same robot, starting every step from the standing state.
 struct Mujoco {
   explicit Mujoco(const Model& m) : standing(m), model(MujocoModel::fromXml(toMjcf(m, options()), "anymal.xml")) {
