@@ -95,7 +95,8 @@ TEST(FrictionPower, MatchesFiniteDifferencesAndThePhysicsInEveryRegime) {
 
 TEST(FrictionPower, ScenarioKeyTakesContactsAndRobotUnits) {
   const Model& m = anymal();
-  const CostTermType* type = CostTermRegistry::builtin().find("friction_power");
+  const CostTermRegistry registry = CostTermRegistry::builtin();
+  const CostTermType* type = registry.find("friction_power");
   ASSERT_NE(type, nullptr);
   const YamlReader yaml("test");
   const Eigen::VectorXd x0 = state(m, 0.0, Eigen::VectorXd::Zero(m.nv()));
