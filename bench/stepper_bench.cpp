@@ -68,39 +68,42 @@ void BM_Step(benchmark::State& state) {
 }
 BENCHMARK(BM_Step);
 
+// The step derivatives' inputs and outputs at the standing state, made before timing.
+struct StandingDerivatives {
+  explicit StandingDerivatives(const Model& m)
+      : standing(m), stepper(m, stepperOptions()), data(stepper.createData()), xNext(stepper.nx()),
+        A(stepper.ndx(), stepper.ndx()), B(stepper.ndx(), stepper.nu()) {}
+  StepStatus run() { return stepper.stepDerivatives(data, standing.x, standing.u, xNext, A, B); }
+  Standing standing;
+  Stepper stepper;
+  StepperData data;
+  Eigen::VectorXd xNext;
+  Eigen::MatrixXd A, B;
+};
+
 void BM_StepDerivatives(benchmark::State& state) {
-  const Model& m = quadruped();
-  const Standing s(m);
-  const Stepper stepper(m, stepperOptions());
-  StepperData data = stepper.createData();
-  Eigen::VectorXd xNext(stepper.nx());
-  Eigen::MatrixXd A(stepper.ndx(), stepper.ndx()), B(stepper.ndx(), stepper.nu());
+  StandingDerivatives d(quadruped());
   for (auto _ : state) {
-    const StepStatus status = stepper.stepDerivatives(data, s.x, s.u, xNext, A, B);
+    const StepStatus status = d.run();
     benchmark::DoNotOptimize(status);
-    benchmark::DoNotOptimize(A.data());
-    benchmark::DoNotOptimize(B.data());
+    benchmark::DoNotOptimize(d.A.data());
+    benchmark::DoNotOptimize(d.B.data());
   }
-  state.counters["contacts"] = feetInContact(data);
+  state.counters["contacts"] = feetInContact(d.data);
 }
 BENCHMARK(BM_StepDerivatives);
 
 // The contact outcome's derivatives after a step's (Stepper::contactDerivatives, what the
 // friction_power term asks for), at the same standing state; the step derivatives run once before.
 void BM_ContactDerivatives(benchmark::State& state) {
-  const Model& m = quadruped();
-  const Standing s(m);
-  const Stepper stepper(m, stepperOptions());
-  StepperData data = stepper.createData();
-  Eigen::VectorXd xNext(stepper.nx());
-  Eigen::MatrixXd A(stepper.ndx(), stepper.ndx()), B(stepper.ndx(), stepper.nu());
-  stepper.stepDerivatives(data, s.x, s.u, xNext, A, B);
+  StandingDerivatives d(quadruped());
+  d.run();
   for (auto _ : state) {
-    stepper.contactDerivatives(data);
-    benchmark::DoNotOptimize(data.dImpulse_dx.data());
-    benchmark::DoNotOptimize(data.dSlipVelocity_du.data());
+    d.stepper.contactDerivatives(d.data);
+    benchmark::DoNotOptimize(d.data.dImpulse_dx.data());
+    benchmark::DoNotOptimize(d.data.dSlipVelocity_du.data());
   }
-  state.counters["contacts"] = feetInContact(data);
+  state.counters["contacts"] = feetInContact(d.data);
 }
 BENCHMARK(BM_ContactDerivatives);
 

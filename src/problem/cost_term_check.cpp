@@ -34,11 +34,9 @@ CostTermCheck checkCostTerm(const std::shared_ptr<const Stepper>& stepper, const
   const int nr = term.residualSize();
 
   // Analytic: Jacobians and the term's Gauss-Newton model at (x, u).
-  if (term.needs().stepContactDerivatives) {  // as the stage's linearization computes them
-    Eigen::MatrixXd A(ndx, ndx), B(ndx, nu);
-    if (!usable(stepper->stepDerivatives(*data.step, x, u, next, A, B))) return check;
-    stepper->contactDerivatives(*data.step);
-  }
+  // The step's data as the stage's linearization leaves it (derivatives a term asks for included).
+  KnotDerivatives knot(ndx, nu);
+  if (!stage.linearize(t, x, u, data, knot)) return check;
   const Eigen::Ref<const Eigen::VectorXd> xr(x), ur(u);
   const StagePoint point{t, xr, ur, &*data.step, data.kinematics, model};
   term.jacobians(point, d);

@@ -44,11 +44,17 @@ StageData StageModel::createData() const {
   return d;
 }
 
-void StageModel::computeKinematics(double t, const ConstVectorRef& x, StageData& data) const {
-  if (!needs_.any()) return;
-  StageNeeds needs;  // of the terms active at t
+StageNeeds StageModel::activeNeeds(double t) const {
+  StageNeeds needs;
+  if (!needs_.any() && !needs_.stepContactDerivatives) return needs;
   for (const CostEntry& e : costs_.entries())
     if (active(e.windows, t)) needs |= e.term->needs();
+  return needs;
+}
+
+void StageModel::computeKinematics(double t, const ConstVectorRef& x, StageData& data) const {
+  if (!needs_.any()) return;
+  const StageNeeds needs = activeNeeds(t);
   if (!needs.any()) return;
   StageKinematics& k = data.kinematics;
   forwardKinematics(model_, k.data, x.head(model_.nq()));
@@ -73,11 +79,7 @@ bool StageModel::evaluate(double t, const ConstVectorRef& x, const ConstVectorRe
 bool StageModel::linearize(double t, const ConstVectorRef& x, const ConstVectorRef& u, StageData& data,
                            KnotDerivatives& out) const {
   if (!usable(stepper_->stepDerivatives(*data.step, x, u, data.xnext, out.A, out.B))) return false;
-  if (needs_.stepContactDerivatives) {
-    bool needed = false;  // by a term active at t
-    for (const CostEntry& e : costs_.entries()) needed = needed || (e.term->needs().stepContactDerivatives && active(e.windows, t));
-    if (needed) stepper_->contactDerivatives(*data.step);
-  }
+  if (needs_.stepContactDerivatives && activeNeeds(t).stepContactDerivatives) stepper_->contactDerivatives(*data.step);
   out.lx.setZero();
   out.lu.setZero();
   out.lxx.setZero();

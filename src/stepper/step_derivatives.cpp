@@ -19,18 +19,19 @@ void integrationTimes(const Mat6& V6, double h, const In& in, Out&& out) {
   out.bottomRows(n) = h * in.bottomRows(n);
 }
 
-// From derivatives in p = (q_m, v0, u_hat) (rows x np) to those in x = (q0, v0) and u, through
-// q_m = q0 (+) (dt/2) v0 (Qm, Vm: the base blocks of its integration Jacobians) and u_hat(u).
-template <class In>
+// From derivatives in p = (q_m, v0, u_hat) (rows x np, nv + nv + nu columns) to those in q0, v0
+// and u, through q_m = q0 (+) (dt/2) v0 (Qm, Vm: the base blocks of its integration Jacobians; the
+// identity elsewhere) and u_hat(u) (its diagonal slope).
+template <class In, class OutQ, class OutV, class OutU>
 void chainToStateAndControl(const In& dp, const Mat6& Qm, const Mat6& Vm, double dt, const Eigen::VectorXd& slope,
-                            int nv, Eigen::MatrixXd& dx, Eigen::MatrixXd& du) {
-  const int nu = static_cast<int>(slope.size()), nj = nv - 6;
+                            OutQ&& dq, OutV&& dv, OutU&& du) {
+  const int nu = static_cast<int>(slope.size()), nv = nu + 6;
   const auto dqm = dp.leftCols(nv);
-  dx.leftCols<6>().noalias() = dqm.template leftCols<6>() * Qm;
-  dx.middleCols(6, nj) = dqm.rightCols(nj);
-  dx.rightCols(nv) = dp.middleCols(nv, nv);
-  dx.middleCols<6>(nv).noalias() += dqm.template leftCols<6>() * ((0.5 * dt) * Vm);
-  dx.rightCols(nj) += (0.5 * dt) * dqm.rightCols(nj);
+  dq.template leftCols<6>().noalias() = dqm.template leftCols<6>().lazyProduct(Qm);
+  dq.rightCols(nu) = dqm.rightCols(nu);
+  dv = dp.middleCols(nv, nv);
+  dv.template leftCols<6>().noalias() += dqm.template leftCols<6>().lazyProduct((0.5 * dt) * Vm);
+  dv.rightCols(nu) += (0.5 * dt) * dqm.rightCols(nu);
   du = dp.rightCols(nu) * slope.asDiagonal();
 }
 
@@ -40,13 +41,14 @@ void Stepper::contactDerivatives(StepperData& data) const {
   const int nv = model_.nv(), nc = model_.ncontacts();
   const double dt = options_.dt;
   const Mat6 Qm = data.intQm.topLeftCorner<6, 6>(), Vm = data.intVm.topLeftCorner<6, 6>();
-  chainToStateAndControl(data.Z, Qm, Vm, dt, data.saturationSlope, nv, data.dImpulse_dx, data.dImpulse_du);
+  chainToStateAndControl(data.Z, Qm, Vm, dt, data.saturationSlope, data.dImpulse_dx.leftCols(nv),
+                         data.dImpulse_dx.rightCols(nv), data.dImpulse_du);
   // y_t = R^T J_w v+ (rows t1, t2): E's rows at fixed v+ plus J_t dv+/dp, Pt = (dv+/dp)^T.
   for (int i = 0; i < nc; ++i) data.slipRows.middleRows<2>(2 * i) = data.contactJacobian.middleRows<2>(3 * i);
   data.dSlip_dp.noalias() = data.slipRows * data.Pt.transpose();
   for (int i = 0; i < nc; ++i) data.dSlip_dp.block(2 * i, 0, 2, nv) += data.E.middleRows<2>(3 * i);
-  chainToStateAndControl(data.dSlip_dp, Qm, Vm, dt, data.saturationSlope, nv, data.dSlipVelocity_dx,
-                         data.dSlipVelocity_du);
+  chainToStateAndControl(data.dSlip_dp, Qm, Vm, dt, data.saturationSlope, data.dSlipVelocity_dx.leftCols(nv),
+                         data.dSlipVelocity_dx.rightCols(nv), data.dSlipVelocity_du);
 }
 
 StepStatus Stepper::stepDerivatives(StepperData& data, const Eigen::Ref<const Eigen::VectorXd>& x,
@@ -149,9 +151,6 @@ StepStatus Stepper::stepDerivatives(StepperData& data, const Eigen::Ref<const Ei
   data.Pt.noalias() += data.Z.transpose() * data.JL;
   data.Pt.array().rowwise() *= data.dInv.transpose().array();
   solveLRows(model, dyn, data.Pt);
-  const auto dvdqm = data.Pt.topRows(nv).transpose();
-  const auto dvdv0 = data.Pt.middleRows(nv, nv).transpose();
-  const auto dvduHat = data.Pt.bottomRows(nu).transpose();
 
   // Chain rule through q_m = q0 (+) (dt/2) v0, u_hat(u) and q+ = q0 (+) (dt/2)(v0 + v+); the
   // integration Jacobians are the identity but for their base blocks.
@@ -165,12 +164,7 @@ StepStatus Stepper::stepDerivatives(StepperData& data, const Eigen::Ref<const Ei
   auto dvdq = A.bottomLeftCorner(nv, nv);
   auto dvdv = A.bottomRightCorner(nv, nv);
   auto dvdu = B.bottomRows(nv);
-  dvdq.leftCols<6>().noalias() = dvdqm.leftCols<6>().lazyProduct(Qm);
-  dvdq.rightCols(nu) = dvdqm.rightCols(nu);
-  dvdv = dvdv0;
-  dvdv.leftCols<6>().noalias() += dvdqm.leftCols<6>().lazyProduct((0.5 * dt) * Vm);
-  dvdv.rightCols(nu) += (0.5 * dt) * dvdqm.rightCols(nu);
-  dvdu = dvduHat * data.saturationSlope.asDiagonal();
+  chainToStateAndControl(data.Pt.transpose(), Qm, Vm, dt, data.saturationSlope, dvdq, dvdv, dvdu);
 
   auto dqdq = A.topLeftCorner(nv, nv);
   auto dqdv = A.topRightCorner(nv, nv);

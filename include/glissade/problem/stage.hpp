@@ -63,6 +63,8 @@ class StageModel {
   bool linearizeTerminal(double t, const ConstVectorRef& x, StageData& data, TerminalDerivatives& out) const;
 
  private:
+  /// What the terms active at t need (empty at once when no term needs anything).
+  StageNeeds activeNeeds(double t) const;
   /// Fills data.kinematics at q = x.head(nq) as the terms active at t need it.
   void computeKinematics(double t, const ConstVectorRef& x, StageData& data) const;
 
