@@ -6,8 +6,14 @@
 // in place at 30 deg/s for 3 s: the turned angle within 10% of 90 deg; a 60 N lateral push for
 // 0.5 s while walking: no fall, and the forward velocity back within 10% of the command within 2 s;
 // every plan acting 15 ms after its measurement (every other update dropped): still walking.
+// Bolt, the point-footed biped, forward at 0.1 m/s under MPC on a 1 s horizon
+// (scenarios/bolt_mpc_walk.yaml): no fall, the mean forward velocity over the last 3.5 s within
+// 15% of the command, lateral drift under 10 cm, and steps: each foot lifting off at least 2 cm
+// once per 0.6 s cycle, the feet in turn, each set down ahead of where it was, and at least 80% of
+// each foot's travel made in the air (the walk is made of steps, not of sliding feet).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -17,6 +23,7 @@
 #include "glissade/io/scenario.hpp"
 #include "glissade/model/state.hpp"
 #include "glissade/mpc/mpc_simulation.hpp"
+#include "glissade/problem/plan.hpp"
 
 namespace glissade {
 namespace {
@@ -120,6 +127,52 @@ TEST(MpcWalking, KeepsWalkingThroughASixtyNewtonLateralPush) {
               recovered, 1e3 * lateral, forwardVelocity(r, 4.0, 6.0));
   EXPECT_GE(recovered, 0.0) << "never back within 10%";
   EXPECT_LE(recovered, 2.0);
+}
+
+TEST(MpcWalking, BoltWalksForwardInStepsOnItsPointFeet) {
+  constexpr double kBoltCommand = 0.1, kBoltCycle = 0.6, kStart = 0.8;  // of bolt_mpc_walk.yaml
+  const MpcReport r = run("bolt_mpc_walk.yaml");
+  ASSERT_GE(r.executed.q.size(), 501u);
+  const double v = forwardVelocity(r, 1.5, 5.0);
+  double drift = 0.0;
+  for (const Eigen::VectorXd& q : r.executed.q) drift = std::max(drift, std::abs(q[1] - r.executed.q[0][1]));
+  const Scenario scenario = loadScenario(kScenarios + "bolt_mpc_walk.yaml");
+  const Model& model = *scenario.model;
+  const PlanMetrics metrics = computeMetrics(model, r.executed);
+  std::printf("bolt walk: %.4f m/s forward over 1.5-5 s (command %.2f), lateral drift %.1f mm, loaded slip %.1f mm, "
+              "%d failed updates\n",
+              v, kBoltCommand, 1e3 * drift, 1e3 * metrics.loadedSlipDistance, r.failedUpdates);
+  EXPECT_NEAR(v, kBoltCommand, 0.15 * kBoltCommand);
+  EXPECT_LT(drift, 0.1);
+  // The steps: lift-offs of at least 2 cm (shorter open intervals are bounces at touch-down).
+  std::vector<LiftOff> steps;
+  for (const LiftOff& l : metrics.liftOffs)
+    if (l.clearance >= 0.02) steps.push_back(l);
+  std::sort(steps.begin(), steps.end(), [](const LiftOff& a, const LiftOff& b) { return a.start < b.start; });
+  ASSERT_GE(steps.size(), 14u) << "two feet, seven cycles from 0.8 s";
+  EXPECT_NEAR(steps.front().start, kStart, 0.05) << "s: the first step";
+  for (std::size_t i = 1; i < steps.size(); ++i) {
+    EXPECT_NE(steps[i].contact, steps[i - 1].contact) << "at " << steps[i].start << " s: the feet step in turn";
+    EXPECT_NEAR(steps[i].start - steps[i - 1].start, kBoltCycle / 2, 0.1) << "s, at " << steps[i].start << " s";
+  }
+  // Each foot is set down ahead of where it lifted off, and its steps carry at least 80% of its
+  // forward travel: the rest is the slip of touch-downs.
+  const double dt = r.executed.dt;
+  const std::vector<Matrix3X>& p = r.executed.contactPositions;
+  std::vector<double> stepped(model.ncontacts(), 0.0);
+  for (const LiftOff& l : steps) {
+    const int before = static_cast<int>(std::lround(l.start / dt)), after = static_cast<int>(std::lround(l.end / dt));
+    const double advance = p[after](0, l.contact) - p[before](0, l.contact);
+    if (l.end < r.duration - dt) EXPECT_GT(advance, 0.01) << model.contact(l.contact).name << " step at " << l.start << " s [m]";
+    stepped[l.contact] += advance;
+  }
+  for (int f = 0; f < model.ncontacts(); ++f) {
+    const double travel = p.back()(0, f) - p.front()(0, f);
+    std::printf("bolt walk: %s travelled %.1f mm, %.1f mm of it in steps\n", model.contact(f).name.c_str(), 1e3 * travel,
+                1e3 * stepped[f]);
+    EXPECT_GT(stepped[f], 0.8 * travel) << model.contact(f).name;
+    EXPECT_GT(travel, 0.3) << model.contact(f).name << " [m]";
+  }
 }
 
 }  // namespace

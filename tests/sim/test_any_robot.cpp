@@ -7,7 +7,9 @@
 //     solve succeeds, the base stays within 1 cm of where it started, and the replay stands;
 //   - the humanoid standing (stand.yaml) and squatting 10 cm (humanoid_squat.yaml) on four-corner
 //     soles, Bolt balancing on point feet and shifting its base 5 cm sideways (bolt_side_shift.yaml),
-//     each replayed in MuJoCo with the plan's feedback policy without falling.
+//     each replayed in MuJoCo with the plan's feedback policy without falling;
+//   - Bolt stepping (bolt_step.yaml): its right foot lifts 3 cm once and is set down, the left foot
+//     stays down, in the plan and in its MuJoCo policy replay.
 // Every run goes through the built command, as a user runs it.
 #include <gtest/gtest.h>
 
@@ -198,6 +200,55 @@ TEST(BoltMotion, BalancesAndShiftsItsBaseFiveCentimetresSidewaysAndBack) {
   EXPECT_LT(summary.at("metrics").at("max_cone_violation").get<double>(), 1e-6);
   const CommandRun pd = runGlissade({"track", (dir / "plan.json").string(), "--out", (dir / "pd").string(), "--quiet"});
   std::printf("bolt side shift with the joint PD: %s\n", pd.exitCode == 0 ? "stands" : "falls");
+  EXPECT_NE(pd.exitCode, 2) << pd.output;
+  if (!HasFailure()) fs::remove_all(dir);
+}
+
+// Per contact point of a trajectory file (plan.json layout): the heights [m] of its sphere
+// centre, knot by knot.
+std::vector<std::vector<double>> contactHeights(const fs::path& file) {
+  std::vector<std::vector<double>> out;
+  const nlohmann::json plan = readJson(file);
+  if (plan.is_null()) return out;
+  for (const nlohmann::json& knot : plan.at("contact_positions")) {
+    out.resize(knot.size());
+    for (std::size_t c = 0; c < knot.size(); ++c) out[c].push_back(knot.at(c).at(2).get<double>());
+  }
+  return out;
+}
+
+// Bolt takes one step (bolt_step.yaml): the plan lifts the right foot once, 3 cm, over the cost's
+// window and sets it down, the left foot never lifts, and the base ends within 1 cm of its start.
+// The MuJoCo replay with the plan's policy does not fall and takes the same step: the right foot
+// rises at least 2.5 cm and is back on the ground at the end, the left foot stays within 5 mm of
+// it. The joint PD replay is printed, not required (as for the side shift).
+TEST(BoltMotion, StepsItsRightFootThreeCentimetresUpAndDownInThePlanAndInMujoco) {
+  const fs::path robot = kSource / "models" / "bolt" / "bolt.yaml";
+  const fs::path dir = glissade::testing::scratchDirectory("glissade_bolt_step");
+  const auto [summary, tracking] = optimizeAndTrack(kSource / "scenarios" / "bolt_step.yaml", robot, dir, "policy");
+  ASSERT_FALSE(summary.is_null());
+  EXPECT_TRUE(summary.at("converged").get<bool>()) << summary.at("status");
+  const nlohmann::json& m = summary.at("metrics");
+  const nlohmann::json& lifts = m.at("lift_off_events");
+  ASSERT_EQ(lifts.size(), 1u) << lifts.dump();
+  EXPECT_EQ(lifts.at(0).at("contact"), "FR");
+  EXPECT_NEAR(lifts.at(0).at("clearance").get<double>(), 0.03, 0.003) << "m";
+  EXPECT_NEAR(lifts.at(0).at("start").get<double>(), 0.9, 0.05) << "s";
+  EXPECT_NEAR(lifts.at(0).at("end").get<double>(), 1.05, 0.05) << "s";
+  for (int i = 0; i < 3; ++i) EXPECT_LT(std::abs(m.at("base_displacement").at(i).get<double>()), 0.01) << "axis " << i;
+  EXPECT_LT(m.at("max_cone_violation").get<double>(), 1e-6);
+
+  const std::vector<std::vector<double>> executed = contactHeights(dir / "trajectory.json");
+  ASSERT_EQ(executed.size(), 2u);  // FL, FR in the robot file's order
+  const double left = *std::max_element(executed[0].begin(), executed[0].end());
+  const double right = *std::max_element(executed[1].begin(), executed[1].end());
+  std::printf("bolt step in MuJoCo: right foot up %.1f mm, back to %.2f mm; left foot at most %.2f mm up\n",
+              1e3 * right, 1e3 * executed[1].back(), 1e3 * left);
+  EXPECT_GE(right, 0.025) << "m";
+  EXPECT_LT(executed[1].back(), 0.002) << "m: set down";
+  EXPECT_LT(left, 0.005) << "m";
+  const CommandRun pd = runGlissade({"track", (dir / "plan.json").string(), "--out", (dir / "pd").string(), "--quiet"});
+  std::printf("bolt step with the joint PD: %s\n", pd.exitCode == 0 ? "stands" : "falls");
   EXPECT_NE(pd.exitCode, 2) << pd.output;
   if (!HasFailure()) fs::remove_all(dir);
 }
