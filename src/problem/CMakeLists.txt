@@ -3,10 +3,10 @@
 file(GLOB cost_terms CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/terms/*.cpp)
 add_library(glissade_problem STATIC
   activation.cpp
+  contact_coefficients.cpp
   cost_registry.cpp
   cost_stack.cpp
   cost_term.cpp
-  contact_coefficients.cpp
   cost_term_check.cpp
   initial_guess.cpp
   plan.cpp

@@ -108,14 +108,11 @@ Eigen::VectorXd supportState(const Model& model, const StepperOptions& stepper, 
   if (support.empty()) return x;
   std::vector<ContactFrame> frames(model.ncontacts());
   contactFrames(model, data, ground, frames);
+  // Every support carries the same impulse, so all rest at the same depth.
   const double impulse = model.totalMass() * model.gravity().norm() * stepper.dt / static_cast<double>(support.size());
+  const double depth = -restingGap(impulse, stepper.dt, stepper.contact);
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();
-  double depth = 0.0;
-  for (const int c : support) {
-    normal += frames[c].normal();
-    depth -= restingGap(impulse, stepper.dt, stepper.contact);
-  }
-  depth /= static_cast<double>(support.size());
+  for (const int c : support) normal += frames[c].normal();
   if (!(normal.norm() > 0.0) || !(depth > 0.0)) return x;
   x.head<3>() -= depth * normal.normalized();
   return x;

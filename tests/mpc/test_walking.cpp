@@ -163,7 +163,9 @@ TEST(MpcWalking, BoltWalksForwardInStepsOnItsPointFeet) {
   for (const LiftOff& l : steps) {
     const int before = static_cast<int>(std::lround(l.start / dt)), after = static_cast<int>(std::lround(l.end / dt));
     const double advance = p[after](0, l.contact) - p[before](0, l.contact);
-    if (l.end < r.duration - dt) EXPECT_GT(advance, 0.01) << model.contact(l.contact).name << " step at " << l.start << " s [m]";
+    if (l.end < r.duration - dt) {  // not still in the air at the end
+      EXPECT_GT(advance, 0.01) << model.contact(l.contact).name << " step at " << l.start << " s [m]";
+    }
     stepped[l.contact] += advance;
   }
   for (int f = 0; f < model.ncontacts(); ++f) {

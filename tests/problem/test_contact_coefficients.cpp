@@ -44,7 +44,7 @@ double denseFootMobility(const Model& m) {
 }
 
 TEST(ContactCoefficients, AnymalGetsThePapersValues) {
-  for (const std::string file : {robotFile("anymal"), kSource + "/models/anymal/anymal_locked_haa.yaml"}) {
+  for (const std::string& file : {robotFile("anymal"), kSource + "/models/anymal/anymal_locked_haa.yaml"}) {
     const ContactCoefficients c = robotContactCoefficients(loadRobot(file));
     EXPECT_EQ(c.c2, 20.0) << file;
     EXPECT_EQ(c.c3, 10.0) << file;

@@ -187,20 +187,27 @@ TEST(HumanoidMotion, SquatsTenCentimetresAndBack) {
   if (!HasFailure()) fs::remove_all(dir);
 }
 
+const fs::path kBolt = kSource / "models" / "bolt" / "bolt.yaml";
+
+// Replays the plan in dir with the joint PD and prints whether Bolt stands: the joint PD has no
+// base feedback, which a point-footed biped (an inverted pendulum) needs, so it is not required.
+void printJointPdReplay(const fs::path& dir, const char* what) {
+  const CommandRun pd = runGlissade({"track", (dir / "plan.json").string(), "--out", (dir / "pd").string(), "--quiet"});
+  std::printf("%s with the joint PD: %s\n", what, pd.exitCode == 0 ? "stands" : "falls");
+  EXPECT_NE(pd.exitCode, 2) << pd.output;
+}
+
 // Bolt, point-footed, balances on its two feet, shifts its base 5 cm to its left and back
 // (bolt_side_shift.yaml), and the plan replays in MuJoCo with its policy without falling. The
-// joint PD replay falls (no base feedback for an inverted pendulum): printed, not required.
+// joint PD replay is printed, not required.
 TEST(BoltMotion, BalancesAndShiftsItsBaseFiveCentimetresSidewaysAndBack) {
-  const fs::path robot = kSource / "models" / "bolt" / "bolt.yaml";
   const fs::path dir = glissade::testing::scratchDirectory("glissade_bolt_side_shift");
-  const auto [summary, tracking] = optimizeAndTrack(kSource / "scenarios" / "bolt_side_shift.yaml", robot, dir, "policy");
+  const auto [summary, tracking] = optimizeAndTrack(kSource / "scenarios" / "bolt_side_shift.yaml", kBolt, dir, "policy");
   ASSERT_FALSE(summary.is_null());
   EXPECT_TRUE(summary.at("converged").get<bool>()) << summary.at("status");
   checkExcursionAndReturn(dir, "bolt side shift", 1, 0.05, 0.0025, 0.005);
   EXPECT_LT(summary.at("metrics").at("max_cone_violation").get<double>(), 1e-6);
-  const CommandRun pd = runGlissade({"track", (dir / "plan.json").string(), "--out", (dir / "pd").string(), "--quiet"});
-  std::printf("bolt side shift with the joint PD: %s\n", pd.exitCode == 0 ? "stands" : "falls");
-  EXPECT_NE(pd.exitCode, 2) << pd.output;
+  printJointPdReplay(dir, "bolt side shift");
   if (!HasFailure()) fs::remove_all(dir);
 }
 
@@ -221,11 +228,10 @@ std::vector<std::vector<double>> contactHeights(const fs::path& file) {
 // window and sets it down, the left foot never lifts, and the base ends within 1 cm of its start.
 // The MuJoCo replay with the plan's policy does not fall and takes the same step: the right foot
 // rises at least 2.5 cm and is back on the ground at the end, the left foot stays within 5 mm of
-// it. The joint PD replay is printed, not required (as for the side shift).
+// it. The joint PD replay is printed, not required.
 TEST(BoltMotion, StepsItsRightFootThreeCentimetresUpAndDownInThePlanAndInMujoco) {
-  const fs::path robot = kSource / "models" / "bolt" / "bolt.yaml";
   const fs::path dir = glissade::testing::scratchDirectory("glissade_bolt_step");
-  const auto [summary, tracking] = optimizeAndTrack(kSource / "scenarios" / "bolt_step.yaml", robot, dir, "policy");
+  const auto [summary, tracking] = optimizeAndTrack(kSource / "scenarios" / "bolt_step.yaml", kBolt, dir, "policy");
   ASSERT_FALSE(summary.is_null());
   EXPECT_TRUE(summary.at("converged").get<bool>()) << summary.at("status");
   const nlohmann::json& m = summary.at("metrics");
@@ -247,9 +253,7 @@ TEST(BoltMotion, StepsItsRightFootThreeCentimetresUpAndDownInThePlanAndInMujoco)
   EXPECT_GE(right, 0.025) << "m";
   EXPECT_LT(executed[1].back(), 0.002) << "m: set down";
   EXPECT_LT(left, 0.005) << "m";
-  const CommandRun pd = runGlissade({"track", (dir / "plan.json").string(), "--out", (dir / "pd").string(), "--quiet"});
-  std::printf("bolt step with the joint PD: %s\n", pd.exitCode == 0 ? "stands" : "falls");
-  EXPECT_NE(pd.exitCode, 2) << pd.output;
+  printJointPdReplay(dir, "bolt step");
   if (!HasFailure()) fs::remove_all(dir);
 }
 

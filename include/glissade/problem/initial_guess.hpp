@@ -76,9 +76,9 @@ StandingGains standingGains(const Model& model, const Eigen::VectorXd& q, const 
                             const StandingGainDesign& design = {});
 
 /// The standing robot at rest under the contact model: x0 with its base moved into the ground, along
-/// the mean normal of the contact points that support it at x0 (supportingContacts), by the mean
-/// depth at which they rest (restingGap, contact/contact_model.hpp) when they share its weight
-/// equally, m |g| dt / n per step. The same x0 with no supporting contact or no drift compensation.
+/// the mean normal of the contact points that support it at x0 (supportingContacts), by the depth
+/// at which each rests (restingGap, contact/contact_model.hpp) when they share its weight equally,
+/// m |g| dt / n per step. The same x0 with no supporting contact or no drift compensation.
 /// The balance guess linearizes its regulator there and holds it there: at x0 itself (every
 /// support at gap 0, the kink of the drift compensation) the linearization misses the ground's
 /// restoring push, and a light point-footed robot drifts off (Bolt with c3 = 0.73 kg).
